@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.18)
+project(bodyfit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(BODYFIT_BUILD_TESTS "Build the unit tests and case regression tests" ON)
+option(BODYFIT_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+find_package(Simbody REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+# One library, written once for a dimension-generic vector type (src/shared) and
+# specialised by the directory of dimension specifics that comes first on the include path.
+file(GLOB_RECURSE BODYFIT_SHARED_SOURCES CONFIGURE_DEPENDS src/shared/*.cpp)
+file(GLOB_RECURSE BODYFIT_3D_SOURCES CONFIGURE_DEPENDS src/for_3D_build/*.cpp)
+add_library(bodyfit ${BODYFIT_SHARED_SOURCES} ${BODYFIT_3D_SOURCES})
+target_include_directories(bodyfit PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/for_3D_build
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/shared)
+target_link_libraries(bodyfit
+  PUBLIC Eigen3::Eigen TBB::tbb Boost::program_options
+  PRIVATE SimTKsimbody SimTKmath SimTKcommon)
+target_include_directories(bodyfit SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_compile_options(bodyfit PRIVATE -Wall -Wextra)
+target_compile_definitions(bodyfit PUBLIC BODYFIT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(assets/generators)
+
+if(BODYFIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BODYFIT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
