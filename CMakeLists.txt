@@ -22,9 +22,11 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 file(GLOB_RECURSE BODYFIT_SHARED_SOURCES CONFIGURE_DEPENDS src/shared/*.cpp)
 file(GLOB_RECURSE BODYFIT_3D_SOURCES CONFIGURE_DEPENDS src/for_3D_build/*.cpp)
 add_library(bodyfit ${BODYFIT_SHARED_SOURCES} ${BODYFIT_3D_SOURCES})
-target_include_directories(bodyfit PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/for_3D_build
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/shared)
+# Headers are included by bare name; every folder is on the include path, 3-D specifics first.
+file(GLOB BODYFIT_INCLUDE_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/src/shared
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/for_3D_build/* ${CMAKE_CURRENT_SOURCE_DIR}/src/shared/*)
+list(FILTER BODYFIT_INCLUDE_DIRS EXCLUDE REGEX "\\.[a-z]+$")
+target_include_directories(bodyfit PUBLIC ${BODYFIT_INCLUDE_DIRS})
 target_link_libraries(bodyfit
   PUBLIC Eigen3::Eigen TBB::tbb Boost::program_options
   PRIVATE SimTKsimbody SimTKmath SimTKcommon)

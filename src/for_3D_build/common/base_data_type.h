@@ -2,7 +2,7 @@
 // name; a 2-D build puts src/for_2D_build first on the include path and gets Vecd = Vector2d.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include <cstddef>
 #include <cstdint>
 
@@ -14,5 +14,6 @@ using Vecd = Eigen::Matrix<Real, Dimensions, 1>;
 using Arrayi = Eigen::Array<int, Dimensions, 1>;
 using Vec3d = Eigen::Vector3d; // geometry that is 3-D whatever the build (STL files)
 
-inline Real volumeOfCube(Real side) { return side * side * side; }
+/** Volume of one lattice cell of side dx: dx^3 in 3-D. */
+inline Real latticeCellVolume(Real dx) { return dx * dx * dx; }
 } // namespace bodyfit

@@ -1,0 +1,45 @@
+// A shape bounded by a closed triangle surface: an STL file or one of Simbody's primitive meshes.
+// Nearest-point queries go to Simbody's ContactGeometry::TriangleMesh (an OBB tree); the sign comes
+// from a winding-number ray test, which unlike the nearest face's normal is right at sharp edges.
+#pragma once
+
+#include "shape.h"
+#include "stl_file.h"
+#include "vertical_ray_containment.h"
+
+#include <memory>
+
+namespace bodyfit
+{
+class TriangleMeshShape : public Shape
+{
+  public:
+    /** Reads an STL file; vertices become scale * v + translation. */
+    static std::shared_ptr<TriangleMeshShape> fromStlFile(const std::string &path,
+                                                          const Vec3d &translation = Vec3d::Zero(),
+                                                          Real scale = 1.0);
+    /** Simbody's primitive meshes; resolution as in SimTK::PolygonalMesh::create*Mesh. */
+    static std::shared_ptr<TriangleMeshShape> sphere(const Vec3d &center, Real radius, int resolution = 4);
+    static std::shared_ptr<TriangleMeshShape> brick(const Vec3d &center, const Vec3d &half_size, int resolution = 1);
+    static std::shared_ptr<TriangleMeshShape> cylinder(const Vec3d &center, const Vec3d &axis, Real radius,
+                                                       Real half_length, int resolution = 4);
+
+    TriangleMeshShape(const std::string &name, SurfaceMesh mesh);
+    ~TriangleMeshShape() override;
+
+    bool contains(const Vecd &point) const override;
+    Real signedDistance(const Vecd &point) const override;
+    BoundingBox boundingBox() const override { return box_; }
+
+    const SurfaceMesh &surfaceMesh() const { return mesh_; }
+    /** Enclosed volume from the divergence theorem (winding-weighted). */
+    Real enclosedVolume() const;
+
+  private:
+    struct SimbodyMesh; // keeps Simbody's headers out of every file that uses shapes
+    SurfaceMesh mesh_;
+    BoundingBox box_;
+    VerticalRayContainment containment_;
+    std::unique_ptr<SimbodyMesh> simbody_mesh_;
+};
+} // namespace bodyfit

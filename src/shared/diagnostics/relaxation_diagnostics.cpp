@@ -1,0 +1,157 @@
+#include "relaxation_diagnostics.h"
+#include "atomic_file.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace bodyfit
+{
+namespace
+{
+/** Per-particle sums, combined in a fixed order so the figures do not depend on threads. */
+struct Accumulator
+{
+    double surface_distance = 0, residual_interior = 0, residual_surface = 0;
+    double spacing = 0, spacing_squared = 0, spacing_min = std::numeric_limits<double>::max();
+    double kinetic_energy = 0, max_acceleration_squared = 0;
+    std::size_t surface = 0, interior = 0, outside = 0;
+
+    void merge(const Accumulator &o)
+    {
+        surface_distance += o.surface_distance;
+        residual_interior += o.residual_interior;
+        residual_surface += o.residual_surface;
+        spacing += o.spacing;
+        spacing_squared += o.spacing_squared;
+        spacing_min = std::min(spacing_min, o.spacing_min);
+        kinetic_energy += o.kinetic_energy;
+        max_acceleration_squared = std::max(max_acceleration_squared, o.max_acceleration_squared);
+        surface += o.surface;
+        interior += o.interior;
+        outside += o.outside;
+    }
+};
+} // namespace
+
+RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real last_time_step)
+{
+    SPHBody &body = inner.body();
+    BaseParticles &particles = body.particles();
+    const auto &positions = particles.positions();
+    const auto &volumes = particles.volumes();
+    const auto &acceleration = particles.registerVariable<Vecd>("Acceleration", Vecd::Zero());
+    auto &phi = particles.registerVariable<Real>("Phi", 0.0);
+    auto &normal = particles.registerVariable<Vecd>("Normal", Vecd::Zero());
+    const WendlandC2Kernel &kernel = body.kernel();
+    const LevelSet &level_set = body.shape().levelSet();
+    const Real dx = body.dx();
+    const Real interior_phi = -2.0 * kernel.smoothingLength();
+
+    inner.update();
+    const Accumulator total = tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<std::size_t>(0, particles.size(), 1024), Accumulator(),
+        [&](const tbb::blocked_range<std::size_t> &range, Accumulator sum) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i)
+            {
+                level_set.probe(positions[i], phi[i], normal[i]);
+                Vecd gradient_sum = Vecd::Zero();
+                Real nearest = std::numeric_limits<Real>::max();
+                inner.forEachNeighbor(i, [&](std::size_t j, const Vecd &displacement, Real distance) {
+                    nearest = std::min(nearest, distance);
+                    if (distance > 0.0)
+                        gradient_sum += (volumes[j] * kernel.dW(distance) / distance) * displacement;
+                });
+                const double residual = gradient_sum.norm() * dx;
+                if (phi[i] >= -dx)
+                {
+                    ++sum.surface;
+                    sum.surface_distance += std::abs(phi[i] + 0.5 * dx) / dx;
+                    sum.residual_surface += residual;
+                }
+                if (phi[i] < interior_phi)
+                {
+                    ++sum.interior;
+                    sum.residual_interior += residual;
+                }
+                if (phi[i] > 0.0)
+                    ++sum.outside;
+                if (nearest < std::numeric_limits<Real>::max()) // a particle with no neighbour has no spacing
+                {
+                    const double spacing = nearest / dx;
+                    sum.spacing += spacing;
+                    sum.spacing_squared += spacing * spacing;
+                    sum.spacing_min = std::min(sum.spacing_min, spacing);
+                }
+                const double a2 = acceleration[i].squaredNorm();
+                sum.max_acceleration_squared = std::max(sum.max_acceleration_squared, a2);
+                sum.kinetic_energy += 0.5 * volumes[i] * 0.25 * a2 * last_time_step * last_time_step;
+            }
+            return sum;
+        },
+        [](Accumulator a, const Accumulator &b) {
+            a.merge(b);
+            return a;
+        });
+
+    RelaxationDiagnostics d;
+    d.step = step;
+    d.particles = particles.size();
+    d.surface_particles = total.surface;
+    d.interior_particles = total.interior;
+    d.surface_distance = total.surface ? total.surface_distance / total.surface : 0.0;
+    d.kinetic_energy = total.kinetic_energy;
+    d.max_acceleration = std::sqrt(total.max_acceleration_squared);
+    d.residual_interior = total.interior ? total.residual_interior / total.interior : 0.0;
+    d.residual_surface = total.surface ? total.residual_surface / total.surface : 0.0;
+    const double n = static_cast<double>(particles.size());
+    d.spacing_mean = n > 0 ? total.spacing / n : 0.0;
+    const double variance = n > 0 ? std::max(total.spacing_squared / n - d.spacing_mean * d.spacing_mean, 0.0) : 0.0;
+    d.spacing_relative_std = d.spacing_mean > 0 ? std::sqrt(variance) / d.spacing_mean : 0.0;
+    d.spacing_min = total.spacing_min < std::numeric_limits<double>::max() ? total.spacing_min : 0.0;
+    d.particles_outside = total.outside;
+    return d;
+}
+
+std::string RelaxationDiagnostics::csvHeader()
+{
+    return "step,particles,surface_particles,interior_particles,D_avg,kinetic_energy,max_acceleration,"
+           "residual_interior,residual_surface,spacing_mean,spacing_std_over_mean,spacing_min,particles_outside";
+}
+
+std::string RelaxationDiagnostics::csvRow() const
+{
+    char line[512];
+    std::snprintf(line, sizeof(line), "%d,%zu,%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu", step, particles,
+                  surface_particles, interior_particles, surface_distance, kinetic_energy, max_acceleration,
+                  residual_interior, residual_surface, spacing_mean, spacing_relative_std, spacing_min,
+                  particles_outside);
+    return line;
+}
+
+std::string RelaxationDiagnostics::tableHeader()
+{
+    return " step   D_avg/dx   res_int    res_surf   spacing  std/mean  min/dx   max|a|      E_kin      outside";
+}
+
+std::string RelaxationDiagnostics::tableRow() const
+{
+    char line[256];
+    std::snprintf(line, sizeof(line), "%5d  %9.5f  %9.6f  %9.6f  %7.4f  %7.4f  %7.4f  %10.4g  %10.4g  %6zu", step,
+                  surface_distance, residual_interior, residual_surface, spacing_mean, spacing_relative_std,
+                  spacing_min, max_acceleration, kinetic_energy, particles_outside);
+    return line;
+}
+
+void DiagnosticsHistory::writeCsv(const std::string &path) const
+{
+    AtomicFileWriter file(path);
+    file.stream() << RelaxationDiagnostics::csvHeader() << "\n";
+    for (const auto &row : rows_)
+        file.stream() << row.csvRow() << "\n";
+    file.commit();
+}
+} // namespace bodyfit

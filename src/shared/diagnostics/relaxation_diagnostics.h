@@ -1,0 +1,50 @@
+// How good a particle distribution is, in the measures of the CAD-BPG paper: how well the
+// surface layer sits on phi = -dx/2, how close the kernel sums are to zero-order consistency,
+// and how even the nearest-neighbour spacing is. All lengths are in units of dx.
+#pragma once
+
+#include "inner_relation.h"
+
+#include <string>
+#include <vector>
+
+namespace bodyfit
+{
+struct RelaxationDiagnostics
+{
+    int step = 0;
+    std::size_t particles = 0;
+    std::size_t surface_particles = 0;  // within dx of the surface (phi >= -dx)
+    std::size_t interior_particles = 0; // phi < -2h
+    double surface_distance = 0;        // D_avg: mean |phi + dx/2| of the surface layer
+    double kinetic_energy = 0;          // sum m |v|^2 / 2 with v = a dt / 2 of the last step
+    double max_acceleration = 0;
+    double residual_interior = 0;       // mean |sum_j V_j grad W_ij| dx
+    double residual_surface = 0;
+    double spacing_mean = 0;            // nearest-neighbour distance
+    double spacing_relative_std = 0;
+    double spacing_min = 0;
+    std::size_t particles_outside = 0;  // phi > 0
+
+    static std::string csvHeader();
+    std::string csvRow() const;
+    static std::string tableHeader();
+    std::string tableRow() const;
+};
+
+/** Measures the body's current configuration. Rebuilds the neighbour list of the relation, and
+ *  leaves Phi and Normal of the current positions in the particles for output. */
+RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real last_time_step);
+
+/** Diagnostics rows collected during a run, written as one CSV file. */
+class DiagnosticsHistory
+{
+  public:
+    void add(const RelaxationDiagnostics &row) { rows_.push_back(row); }
+    const std::vector<RelaxationDiagnostics> &rows() const { return rows_; }
+    void writeCsv(const std::string &path) const;
+
+  private:
+    std::vector<RelaxationDiagnostics> rows_;
+};
+} // namespace bodyfit

@@ -1,0 +1,51 @@
+#include "composite_shape.h"
+#include "bodyfit_error.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace bodyfit
+{
+CompositeShape &CompositeShape::add(std::shared_ptr<const Shape> shape)
+{
+    added_.push_back(std::move(shape));
+    return *this;
+}
+
+CompositeShape &CompositeShape::subtract(std::shared_ptr<const Shape> shape)
+{
+    subtracted_.push_back(std::move(shape));
+    return *this;
+}
+
+bool CompositeShape::contains(const Vecd &point) const
+{
+    for (const auto &shape : subtracted_)
+        if (shape->contains(point))
+            return false;
+    for (const auto &shape : added_)
+        if (shape->contains(point))
+            return true;
+    return false;
+}
+
+Real CompositeShape::signedDistance(const Vecd &point) const
+{
+    if (added_.empty())
+        throw InputError("composite shape '" + name() + "' has no shape added to it");
+    Real distance = std::numeric_limits<Real>::max();
+    for (const auto &shape : added_)
+        distance = std::min(distance, shape->signedDistance(point));
+    for (const auto &shape : subtracted_)
+        distance = std::max(distance, -shape->signedDistance(point));
+    return distance;
+}
+
+BoundingBox CompositeShape::boundingBox() const
+{
+    BoundingBox box;
+    for (const auto &shape : added_)
+        box.add(shape->boundingBox());
+    return box;
+}
+} // namespace bodyfit

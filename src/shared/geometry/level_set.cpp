@@ -1,0 +1,205 @@
+#include "level_set.h"
+#include "bodyfit_error.h"
+#include "mesh_iterators.h"
+
+#include <tbb/parallel_for.h>
+#include <cmath>
+
+namespace bodyfit
+{
+namespace
+{
+int nodesPerBlock()
+{
+    int n = 1;
+    for (int d = 0; d < Dimensions; ++d)
+        n *= LevelSet::block_size;
+    return n;
+}
+
+Arrayi unitOffset(int axis)
+{
+    Arrayi e = Arrayi::Zero();
+    e[axis] = 1;
+    return e;
+}
+} // namespace
+
+LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
+    : spacing_(spacing), band_width_(band_width), nodes_per_block_(nodesPerBlock())
+{
+    if (!(spacing > 0.0) || !std::isfinite(spacing))
+        throw InputError("level-set spacing must be a positive finite number");
+    const BoundingBox box = shape.boundingBox();
+    if (box.isEmpty() || !box.lower.allFinite() || !box.upper.allFinite())
+        throw InputError("shape '" + shape.name() + "' has an empty or non-finite bounding box");
+
+    const Real block_length = block_size * spacing;
+    const Real block_half_diagonal = 0.5 * block_length * std::sqrt(Real(Dimensions));
+    far_value_ = band_width + 2.0 * block_half_diagonal;
+    const Real margin = band_width + 2.0 * spacing;
+    origin_ = box.lower.array() - margin;
+    const Vecd extent = box.size().array() + 2.0 * margin;
+    const Vecd blocks_real = extent / block_length;
+    if ((blocks_real.array() > 1.0e6).any())
+        throw InputError("level-set spacing " + std::to_string(spacing) + " is far too small for shape '" +
+                         shape.name() + "'");
+    for (int d = 0; d < Dimensions; ++d)
+        number_of_blocks_[d] = static_cast<int>(std::ceil(blocks_real[d])) + 1;
+
+    // Which blocks the surface passes near: one exact distance at each block centre.
+    const std::size_t total_blocks = numberOfCells(number_of_blocks_);
+    block_state_.assign(total_blocks, far_outside);
+    std::vector<Arrayi> block_index(total_blocks);
+    forEachIndexInBox(Arrayi::Zero(), number_of_blocks_, [&](const Arrayi &b) {
+        block_index[linearCellIndex(b, number_of_blocks_)] = b;
+    });
+    std::vector<char> near(total_blocks, 0);
+    tbb::parallel_for(std::size_t(0), total_blocks, [&](std::size_t n) {
+        const Vecd centre = origin_ + (block_index[n].cast<Real>() + 0.5).matrix() * block_length;
+        const Real distance = shape.signedDistance(centre);
+        near[n] = std::abs(distance) <= band_width + block_half_diagonal;
+        if (!near[n])
+            block_state_[n] = distance < 0.0 ? far_inside : far_outside;
+    });
+    std::vector<std::size_t> band_blocks;
+    for (std::size_t n = 0; n < total_blocks; ++n)
+        if (near[n])
+        {
+            block_state_[n] = static_cast<int>(band_blocks.size());
+            band_blocks.push_back(n);
+        }
+
+    // Exact signed distance at every node of the band blocks.
+    phi_.resize(band_blocks.size() * nodes_per_block_);
+    gradient_.resize(phi_.size());
+    const Arrayi local_nodes = Arrayi::Constant(block_size);
+    tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
+        const Arrayi first_node = block_index[band_blocks[slot]] * block_size;
+        forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
+            phi_[slot * nodes_per_block_ + linearCellIndex(l, local_nodes)] =
+                shape.signedDistance(nodePosition(first_node + l));
+        });
+    });
+    // grad(phi) by central differences; one-sided across the edge of the band.
+    tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
+        const Arrayi first_node = block_index[band_blocks[slot]] * block_size;
+        forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
+            const Arrayi node = first_node + l;
+            const std::size_t here = slot * nodes_per_block_ + linearCellIndex(l, local_nodes);
+            Vecd gradient;
+            for (int d = 0; d < Dimensions; ++d)
+            {
+                Real far_phi;
+                const long up = nodeSlot(node + unitOffset(d), far_phi);
+                const long down = nodeSlot(node - unitOffset(d), far_phi);
+                if (up >= 0 && down >= 0)
+                    gradient[d] = (phi_[up] - phi_[down]) / (2.0 * spacing_);
+                else if (up >= 0)
+                    gradient[d] = (phi_[up] - phi_[here]) / spacing_;
+                else if (down >= 0)
+                    gradient[d] = (phi_[here] - phi_[down]) / spacing_;
+                else
+                    gradient[d] = 0.0;
+            }
+            gradient_[here] = gradient;
+        });
+    });
+}
+
+long LevelSet::nodeSlot(const Arrayi &node, Real &far_phi) const
+{
+    far_phi = far_value_;
+    const Arrayi block = node / block_size;
+    if ((node < 0).any() || (block >= number_of_blocks_).any())
+        return -1;
+    const int state = block_state_[linearCellIndex(block, number_of_blocks_)];
+    if (state < 0)
+    {
+        far_phi = state == far_inside ? -far_value_ : far_value_;
+        return -1;
+    }
+    const Arrayi local = node - block * block_size;
+    return static_cast<long>(state) * nodes_per_block_ +
+           static_cast<long>(linearCellIndex(local, Arrayi::Constant(block_size)));
+}
+
+Real LevelSet::nodePhi(const Arrayi &node) const
+{
+    Real far_phi;
+    const long slot = nodeSlot(node, far_phi);
+    return slot >= 0 ? phi_[slot] : far_phi;
+}
+
+void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
+{
+    const Vecd scaled = (point - origin_) / spacing_;
+    Arrayi cell;
+    Vecd weight;
+    for (int d = 0; d < Dimensions; ++d)
+    {
+        const Real floor_value = std::floor(scaled[d]);
+        if (!(floor_value >= 0.0) || floor_value >= Real(number_of_blocks_[d] * block_size - 1))
+        {
+            // Outside the mesh (or NaN): far outside the shape by construction.
+            if (phi)
+                *phi = far_value_;
+            if (gradient)
+                gradient->setZero();
+            return;
+        }
+        cell[d] = static_cast<int>(floor_value);
+        weight[d] = scaled[d] - floor_value;
+    }
+    if (phi)
+        *phi = 0.0;
+    if (gradient)
+        gradient->setZero();
+    for (int corner = 0; corner < (1 << Dimensions); ++corner)
+    {
+        Arrayi node = cell;
+        Real w = 1.0;
+        for (int d = 0; d < Dimensions; ++d)
+        {
+            const int bit = (corner >> d) & 1;
+            node[d] += bit;
+            w *= bit ? weight[d] : 1.0 - weight[d];
+        }
+        Real far_phi;
+        const long slot = nodeSlot(node, far_phi);
+        if (phi)
+            *phi += w * (slot >= 0 ? phi_[slot] : far_phi);
+        if (gradient && slot >= 0)
+            *gradient += w * gradient_[slot];
+    }
+}
+
+Real LevelSet::probeSignedDistance(const Vecd &point) const
+{
+    Real phi;
+    interpolate(point, &phi, nullptr);
+    return phi;
+}
+
+Vecd LevelSet::probeNormal(const Vecd &point) const
+{
+    Vecd gradient;
+    interpolate(point, nullptr, &gradient);
+    const Real norm = gradient.norm();
+    return norm > 0.0 ? Vecd(gradient / norm) : Vecd(Vecd::Zero());
+}
+
+void LevelSet::probe(const Vecd &point, Real &phi, Vecd &normal) const
+{
+    Vecd gradient;
+    interpolate(point, &phi, &gradient);
+    const Real norm = gradient.norm();
+    normal = norm > 0.0 ? Vecd(gradient / norm) : Vecd(Vecd::Zero());
+}
+
+std::size_t LevelSet::memoryBytes() const
+{
+    return block_state_.capacity() * sizeof(int) + phi_.capacity() * sizeof(Real) +
+           gradient_.capacity() * sizeof(Vecd);
+}
+} // namespace bodyfit

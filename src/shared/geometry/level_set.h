@@ -1,0 +1,57 @@
+// Signed distance phi (negative inside) sampled on a Cartesian node mesh, but stored only in
+// blocks of nodes near the surface: a block whose centre is farther from the surface than the
+// band plus its own half-diagonal keeps one flag (far inside / far outside) instead of data, so
+// memory grows with the surface area. phi and the normal N = grad(phi)/|grad(phi)| are
+// interpolated multilinearly from the nodes.
+#pragma once
+
+#include "base_data_type.h"
+#include "bounding_box.h"
+#include "shape.h"
+
+#include <vector>
+
+namespace bodyfit
+{
+class LevelSet
+{
+  public:
+    /** Nodes per block edge; small blocks hug the surface tightly. */
+    static constexpr int block_size = 4;
+
+    /** Samples shape.signedDistance() at the nodes of every block within band_width of the
+     *  surface; spacing is the node distance (dx, or dx/2 to resolve thinner features). */
+    LevelSet(const Shape &shape, Real spacing, Real band_width);
+
+    Real probeSignedDistance(const Vecd &point) const;
+    /** Unit outward normal; zero far from the surface where phi is flat. */
+    Vecd probeNormal(const Vecd &point) const;
+    void probe(const Vecd &point, Real &phi, Vecd &normal) const;
+
+    Real spacing() const { return spacing_; }
+    Real bandWidth() const { return band_width_; }
+    std::size_t numberOfBlocks() const { return block_state_.size(); }
+    std::size_t numberOfBandBlocks() const { return phi_.size() / nodes_per_block_; }
+    std::size_t memoryBytes() const;
+
+  private:
+    static constexpr int far_outside = -1;
+    static constexpr int far_inside = -2;
+
+    Vecd nodePosition(const Arrayi &node) const { return origin_ + node.cast<Real>().matrix() * spacing_; }
+    /** Data slot of a node, or -1 with phi set to the far value when its block holds none. */
+    long nodeSlot(const Arrayi &node, Real &far_phi) const;
+    Real nodePhi(const Arrayi &node) const;
+    void interpolate(const Vecd &point, Real *phi, Vecd *gradient) const;
+
+    Vecd origin_;
+    Real spacing_;
+    Real band_width_;
+    Real far_value_;
+    Arrayi number_of_blocks_;
+    int nodes_per_block_;
+    std::vector<int> block_state_; // far_outside, far_inside, or the index of the block's data
+    std::vector<Real> phi_;
+    std::vector<Vecd> gradient_;
+};
+} // namespace bodyfit

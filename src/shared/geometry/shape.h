@@ -1,0 +1,27 @@
+// A closed region of space: the contract every geometry honours so that level sets, particle
+// generation and diagnostics can work on meshes, primitives and combinations of them alike.
+#pragma once
+
+#include "base_data_type.h"
+#include "bounding_box.h"
+
+#include <string>
+
+namespace bodyfit
+{
+class Shape
+{
+  public:
+    explicit Shape(const std::string &name) : name_(name) {}
+    virtual ~Shape() = default;
+
+    const std::string &name() const { return name_; }
+    virtual bool contains(const Vecd &point) const = 0;
+    /** Distance to the surface, negative inside. */
+    virtual Real signedDistance(const Vecd &point) const = 0;
+    virtual BoundingBox boundingBox() const = 0;
+
+  private:
+    std::string name_;
+};
+} // namespace bodyfit

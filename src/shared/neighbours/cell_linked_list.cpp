@@ -1,0 +1,63 @@
+#include "cell_linked_list.h"
+#include "bodyfit_error.h"
+
+#include <tbb/parallel_for.h>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace bodyfit
+{
+CellLinkedList::CellLinkedList(const BoundingBox &box, Real cutoff)
+    : origin_(box.lower), cutoff_(cutoff), cutoff_squared_(cutoff * cutoff), inverse_cell_size_(1.0 / cutoff)
+{
+    if (!(cutoff > 0.0) || box.isEmpty())
+        throw InputError("cell-linked list needs a positive cut-off and a non-empty box");
+    const Vecd cells = box.size() * inverse_cell_size_;
+    double total = 1.0;
+    for (int d = 0; d < Dimensions; ++d)
+    {
+        total *= std::ceil(cells[d]) + 1.0;
+        number_of_cells_[d] = static_cast<int>(std::ceil(cells[d])) + 1;
+    }
+    if (total > 1.0e9)
+        throw InputError("cell-linked list would need " + std::to_string(total) + " cells: cut-off too small");
+    cell_start_.assign(numberOfCells(number_of_cells_) + 1, 0);
+}
+
+void CellLinkedList::build(const std::vector<Vecd> &positions)
+{
+    const std::size_t n = positions.size();
+    if (n >= std::numeric_limits<std::uint32_t>::max())
+        throw InputError("too many particles for one cell-linked list");
+    particle_cells_.resize(n);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+        if (!positions[i].allFinite())
+            throw std::runtime_error("particle " + std::to_string(i) + " has a non-finite position");
+        particle_cells_[i] = static_cast<std::uint32_t>(linearCellIndex(cellOf(positions[i]), number_of_cells_));
+    });
+    // Counting sort, sequential so the order within a cell is the particle order.
+    std::fill(cell_start_.begin(), cell_start_.end(), 0);
+    for (std::size_t i = 0; i < n; ++i)
+        ++cell_start_[particle_cells_[i] + 1];
+    for (std::size_t c = 1; c < cell_start_.size(); ++c)
+        cell_start_[c] += cell_start_[c - 1];
+    sorted_particles_.resize(n);
+    sorted_positions_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        sorted_particles_[cell_start_[particle_cells_[i]]++] = static_cast<std::uint32_t>(i);
+    // cell_start_ now holds each cell's end; shift back to starts.
+    for (std::size_t c = cell_start_.size() - 1; c > 0; --c)
+        cell_start_[c] = cell_start_[c - 1];
+    cell_start_[0] = 0;
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) { sorted_positions_[k] = positions[sorted_particles_[k]]; });
+}
+
+std::size_t CellLinkedList::memoryBytes() const
+{
+    return (cell_start_.capacity() + particle_cells_.capacity() + sorted_particles_.capacity()) *
+               sizeof(std::uint32_t) +
+           sorted_positions_.capacity() * sizeof(Vecd);
+}
+} // namespace bodyfit

@@ -1,0 +1,27 @@
+// Step 3 of the method: one particle at the centre of every lattice cell inside the body, with
+// volume dx^d. The lattice is aligned with the lower corner of the system's domain.
+#pragma once
+
+#include "sph_body.h"
+
+#include <cstdint>
+
+namespace bodyfit
+{
+/** Rough bytes per particle of a relaxation run: the variables and the neighbour search. */
+constexpr std::size_t estimated_bytes_per_particle = 256;
+
+/** Number of lattice cells in the body's bounding box: an upper bound on the particle count. */
+double latticeCellsInBoundingBox(const SPHBody &body);
+
+/** Fills the body with lattice particles. Estimates the memory first and throws InputError if
+ *  the particles would not fit in the memory this machine has. */
+void generateLatticeParticles(SPHBody &body);
+
+/** Adds a seeded random displacement, uniform in [-amplitude, amplitude] per component. The value
+ *  for a particle depends only on the seed and its index, so it is the same for any thread count. */
+void perturbPositions(BaseParticles &particles, Real amplitude, std::uint64_t seed);
+
+/** Physical memory available to this process, in bytes. */
+double availableMemoryBytes();
+} // namespace bodyfit

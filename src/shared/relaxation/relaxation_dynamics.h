@@ -1,0 +1,137 @@
+// The four terms of a CAD-BPG relaxation step, one local-dynamics class each:
+//   RelaxationAcceleration  a_i = -2 p0/rho sum_j V_j grad_i W_ij          (paper Eq. 4)
+//   RelaxationTimeStep      dt = 0.25 sqrt(h / max|a|)                      (Eq. 6)
+//   PositionUpdate          r_i += a_i dt^2 / 2, velocity zeroed each step  (Eq. 5)
+//   SurfaceBounding         r_i -= (phi_i + dx/2) N_i where phi_i >= -dx/2  (Eq. 9)
+#pragma once
+
+#include "inner_relation.h"
+#include "particle_dynamics.h"
+
+#include <vector>
+
+namespace bodyfit
+{
+/** Kernel-gradient sum S_i = sum_j V_j grad_i W_ij ("KernelGradientSum"), phi at the particle
+ *  ("Phi") and a_i = -2 (S_i + C_i) ("Acceleration"). With level-set correction, C_i stands for the
+ *  missing neighbours beyond the surface, treated as a flat wall at phi = 0: C_i = F'(phi_i) N_i
+ *  with F' the kernel's integral over that plane. Without it C_i = 0, as in Eq. 4. */
+class RelaxationAcceleration : public LocalDynamics
+{
+  public:
+    RelaxationAcceleration(InnerRelation &inner, bool level_set_correction);
+
+    void interaction(std::size_t i, Real /*dt*/)
+    {
+        Vecd sum = Vecd::Zero();
+        inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &displacement, Real distance) {
+            if (distance > 0.0)
+                sum += (volumes_[j] * kernel_.dW(distance) / distance) * displacement;
+        });
+        kernel_gradient_sum_[i] = sum;
+        Real phi;
+        Vecd normal;
+        level_set_.probe(positions_[i], phi, normal);
+        phi_[i] = phi;
+        if (level_set_correction_ && phi > -cutoff_)
+            sum += planeIntegral(phi) * normal;
+        acceleration_[i] = -2.0 * sum;
+    }
+
+  private:
+    Real planeIntegral(Real phi) const;
+
+    InnerRelation &inner_;
+    const WendlandC2Kernel &kernel_;
+    const LevelSet &level_set_;
+    bool level_set_correction_;
+    Real cutoff_;
+    std::vector<Real> plane_integral_table_; // F'(|phi|) at equal steps over [0, cutoff]
+    const ParticleVariable<Vecd> &positions_;
+    const ParticleVariable<Real> &volumes_;
+    ParticleVariable<Vecd> &kernel_gradient_sum_;
+    ParticleVariable<Vecd> &acceleration_;
+    ParticleVariable<Real> &phi_;
+};
+
+/** dt = 0.25 sqrt(h / max|a|): no particle moves more than h/32 in a step. */
+class RelaxationTimeStep : public LocalDynamics
+{
+  public:
+    using Operation = ReduceMax;
+    explicit RelaxationTimeStep(SPHBody &body)
+        : LocalDynamics(body), acceleration_(body.particles().getVariable<Vecd>("Acceleration")),
+          h_(body.kernel().smoothingLength()) {}
+
+    Real reduce(std::size_t i, Real) const { return acceleration_[i].squaredNorm(); }
+    Real outputResult(Real max_squared_acceleration) const;
+
+  private:
+    const ParticleVariable<Vecd> &acceleration_;
+    Real h_;
+};
+
+class PositionUpdate : public LocalDynamics
+{
+  public:
+    explicit PositionUpdate(SPHBody &body)
+        : LocalDynamics(body), positions_(body.particles().positions()),
+          acceleration_(body.particles().getVariable<Vecd>("Acceleration")) {}
+
+    void update(std::size_t i, Real dt) { positions_[i] += 0.5 * dt * dt * acceleration_[i]; }
+
+  private:
+    ParticleVariable<Vecd> &positions_;
+    const ParticleVariable<Vecd> &acceleration_;
+};
+
+/** Puts every particle that strays beyond phi = -dx/2 back onto that surface along the normal. */
+class SurfaceBounding : public LocalDynamics
+{
+  public:
+    explicit SurfaceBounding(SPHBody &body)
+        : LocalDynamics(body), positions_(body.particles().positions()),
+          level_set_(body.shape().levelSet()), half_dx_(0.5 * body.dx()) {}
+
+    void update(std::size_t i, Real)
+    {
+        Real phi;
+        Vecd normal;
+        level_set_.probe(positions_[i], phi, normal);
+        if (phi >= -half_dx_)
+            positions_[i] -= (phi + half_dx_) * normal;
+    }
+
+  private:
+    ParticleVariable<Vecd> &positions_;
+    const LevelSet &level_set_;
+    Real half_dx_;
+};
+
+/** Mean |S_i| dx over interior particles (phi < -2h): the zero-order consistency residual that
+ *  decides convergence. Uses the Phi and KernelGradientSum of the last acceleration sweep. */
+class InteriorResidual : public LocalDynamics
+{
+  public:
+    struct Operation
+    {
+        using ValueType = std::pair<Real, Real>; // sum of residuals, count
+        static ValueType reference() { return {0.0, 0.0}; }
+        static ValueType combine(const ValueType &a, const ValueType &b) { return {a.first + b.first, a.second + b.second}; }
+    };
+    explicit InteriorResidual(SPHBody &body);
+
+    Operation::ValueType reduce(std::size_t i, Real) const
+    {
+        if (phi_[i] >= interior_phi_)
+            return {0.0, 0.0};
+        return {kernel_gradient_sum_[i].norm() * dx_, 1.0};
+    }
+    Real outputResult(const Operation::ValueType &sum) const { return sum.second > 0 ? sum.first / sum.second : 0.0; }
+
+  private:
+    const ParticleVariable<Real> &phi_;
+    const ParticleVariable<Vecd> &kernel_gradient_sum_;
+    Real interior_phi_, dx_;
+};
+} // namespace bodyfit

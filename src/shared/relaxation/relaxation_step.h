@@ -1,0 +1,37 @@
+// One relaxation step of the method: rebuild neighbours, repulsive acceleration, time step,
+// position update, surface bounding. Repeat until the configuration is in equilibrium.
+#pragma once
+
+#include "relaxation_dynamics.h"
+
+namespace bodyfit
+{
+struct RelaxationOptions
+{
+    /** Add the missing outside neighbours from the level set (see RelaxationAcceleration). */
+    bool level_set_correction = true;
+};
+
+class RelaxationStep
+{
+  public:
+    explicit RelaxationStep(InnerRelation &inner, const RelaxationOptions &options = RelaxationOptions());
+
+    /** Advances one step and returns the pseudo-time step it took. */
+    Real exec();
+    /** Mean interior consistency residual of the configuration the last step started from. */
+    Real interiorResidual() { return interior_residual_.exec(); }
+    Real lastTimeStep() const { return last_dt_; }
+
+    SimpleDynamics<SurfaceBounding> &surfaceBounding() { return surface_bounding_; }
+
+  private:
+    InnerRelation &inner_;
+    InteractionDynamics<RelaxationAcceleration> acceleration_;
+    ReduceDynamics<RelaxationTimeStep> time_step_;
+    SimpleDynamics<PositionUpdate> position_update_;
+    SimpleDynamics<SurfaceBounding> surface_bounding_;
+    ReduceDynamics<InteriorResidual> interior_residual_;
+    Real last_dt_ = 0.0;
+};
+} // namespace bodyfit
