@@ -12,8 +12,12 @@ namespace bodyfit
 {
 namespace
 {
-// Spelled out rather than Eigen's norm() so the summation order, and so the asset's bytes, are fixed.
-Vec3d normalised(const Vec3d &v) { return v / std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+// Explicit fma and a fixed summation order rather than Eigen's norm(): whether the compiler may
+// fuse a*b+c (FMA hardware, -march) must not change the asset's bytes.
+Vec3d normalised(const Vec3d &v)
+{
+    return v / std::sqrt(std::fma(v[0], v[0], std::fma(v[1], v[1], v[2] * v[2])));
+}
 
 /** Index of the vertex halfway along an edge, made once and shared by the edge's two triangles. */
 class MidpointCache

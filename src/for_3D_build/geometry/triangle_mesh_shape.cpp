@@ -2,15 +2,10 @@
 #include "bodyfit_error.h"
 
 #include <Simbody.h>
+#include <limits>
 
 namespace bodyfit
 {
-struct TriangleMeshShape::SimbodyMesh
-{
-    explicit SimbodyMesh(const SimTK::PolygonalMesh &mesh) : triangles(mesh) {}
-    SimTK::ContactGeometry::TriangleMesh triangles;
-};
-
 namespace
 {
 SurfaceMesh surfaceMeshFromPolygonalMesh(const SimTK::PolygonalMesh &polygons, const Vec3d &offset)
@@ -30,40 +25,29 @@ SurfaceMesh surfaceMeshFromPolygonalMesh(const SimTK::PolygonalMesh &polygons, c
     }
     return mesh;
 }
+SurfaceMesh validated(const std::string &name, SurfaceMesh mesh)
+{
+    if (mesh.triangles.empty())
+        throw InputError("mesh '" + name + "' has no triangles (empty mesh)");
+    for (const Vec3d &v : mesh.vertices)
+        if (!v.allFinite())
+            throw InputError("mesh '" + name + "' has a NaN or infinite vertex coordinate");
+    const int vertices = static_cast<int>(mesh.vertices.size());
+    for (const auto &tri : mesh.triangles)
+        for (int k : tri)
+            if (k < 0 || k >= vertices)
+                throw InputError("mesh '" + name + "' has a triangle with a vertex index out of range");
+    return mesh;
+}
 } // namespace
 
 TriangleMeshShape::TriangleMeshShape(const std::string &name, SurfaceMesh mesh)
-    : Shape(name), mesh_(std::move(mesh)), containment_(mesh_)
+    : Shape(name), mesh_(validated(name, std::move(mesh))), containment_(mesh_), proximity_(mesh_)
 {
-    if (mesh_.triangles.empty())
-        throw InputError("mesh '" + name + "' has no triangles (empty mesh)");
     for (const Vec3d &v : mesh_.vertices)
-    {
-        if (!v.allFinite())
-            throw InputError("mesh '" + name + "' has a NaN or infinite vertex coordinate");
         box_.add(v);
-    }
-    SimTK::PolygonalMesh polygons;
-    for (const Vec3d &v : mesh_.vertices)
-        polygons.addVertex(SimTK::Vec3(v[0], v[1], v[2]));
-    SimTK::Array_<int> face(3);
-    for (const auto &tri : mesh_.triangles)
-    {
-        face[0] = tri[0], face[1] = tri[1], face[2] = tri[2];
-        polygons.addFace(face);
-    }
-    try
-    {
-        simbody_mesh_ = std::make_unique<SimbodyMesh>(polygons);
-    }
-    catch (const std::exception &e)
-    {
-        // Simbody insists on a closed, manifold surface: every edge shared by exactly two faces.
-        throw InputError("mesh '" + name + "' is not a closed surface (" + std::string(e.what()) + ")");
-    }
 }
 
-TriangleMeshShape::~TriangleMeshShape() = default;
 
 std::shared_ptr<TriangleMeshShape> TriangleMeshShape::fromStlFile(const std::string &path,
                                                                   const Vec3d &translation, Real scale)
@@ -111,11 +95,12 @@ bool TriangleMeshShape::contains(const Vecd &point) const { return containment_.
 
 Real TriangleMeshShape::signedDistance(const Vecd &point) const
 {
-    bool inside_by_face = false;
-    SimTK::UnitVec3 normal;
-    const SimTK::Vec3 nearest =
-        simbody_mesh_->triangles.findNearestPoint(SimTK::Vec3(point[0], point[1], point[2]), inside_by_face, normal);
-    const Real distance = (point - Vecd(nearest[0], nearest[1], nearest[2])).norm();
+    return signedDistanceWithin(point, std::numeric_limits<Real>::max());
+}
+
+Real TriangleMeshShape::signedDistanceWithin(const Vecd &point, Real max_distance) const
+{
+    const Real distance = proximity_.distanceWithin(point, max_distance);
     return containment_.contains(point) ? -distance : distance;
 }
 

@@ -1,10 +1,13 @@
 // A shape bounded by a closed triangle surface: an STL file or one of Simbody's primitive meshes.
-// Nearest-point queries go to Simbody's ContactGeometry::TriangleMesh (an OBB tree); the sign comes
-// from a winding-number ray test, which unlike the nearest face's normal is right at sharp edges.
+// Primitive meshes come from Simbody's PolygonalMesh. Distances come from a bucket grid of the
+// triangles searched within a radius (Simbody's OBB-tree nearest-point query costs about a
+// millisecond on an 80 k-triangle sphere, too slow for a level set); the sign comes from a
+// winding-number ray test, which unlike the nearest face's normal is right at sharp edges.
 #pragma once
 
 #include "shape.h"
 #include "stl_file.h"
+#include "triangle_proximity_grid.h"
 #include "vertical_ray_containment.h"
 
 #include <memory>
@@ -25,10 +28,10 @@ class TriangleMeshShape : public Shape
                                                        Real half_length, int resolution = 4);
 
     TriangleMeshShape(const std::string &name, SurfaceMesh mesh);
-    ~TriangleMeshShape() override;
 
     bool contains(const Vecd &point) const override;
     Real signedDistance(const Vecd &point) const override;
+    Real signedDistanceWithin(const Vecd &point, Real max_distance) const override;
     BoundingBox boundingBox() const override { return box_; }
 
     const SurfaceMesh &surfaceMesh() const { return mesh_; }
@@ -36,10 +39,9 @@ class TriangleMeshShape : public Shape
     Real enclosedVolume() const;
 
   private:
-    struct SimbodyMesh; // keeps Simbody's headers out of every file that uses shapes
     SurfaceMesh mesh_;
     BoundingBox box_;
     VerticalRayContainment containment_;
-    std::unique_ptr<SimbodyMesh> simbody_mesh_;
+    TriangleProximityGrid proximity_;
 };
 } // namespace bodyfit

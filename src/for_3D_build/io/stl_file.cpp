@@ -190,7 +190,7 @@ SurfaceMesh parseBinary(const std::string &bytes, std::size_t triangle_count, co
     return mesh;
 }
 
-/** Recursive-descent reader of "solid ... facet normal ... outer loop vertex x3 ... endsolid". */
+/** Token-by-token reader of "solid ... facet normal ... outer loop vertex x3 ... endsolid". */
 class AsciiStlParser
 {
   public:
@@ -201,6 +201,8 @@ class AsciiStlParser
         SurfaceMesh mesh;
         // ~250 bytes per facet in typical exporter output.
         VertexWelder welder(mesh, text_.size() / 250);
+        if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0)
+            position_ = 3; // UTF-8 byte order mark written by some editors
         std::string_view token = nextToken();
         if (token.empty())
             fail("the file is empty (or only whitespace), not an STL file");
@@ -260,7 +262,8 @@ class AsciiStlParser
         throw InputError("ASCII STL file '" + path_ + "', line " + std::to_string(token_line_) + ": " + problem);
     }
 
-    static bool isSpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+    // Not std::isspace: its locale lookup per byte dominated the parse time.
+    static bool isSpace(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
 
     std::string_view nextToken()
     {
@@ -418,10 +421,12 @@ void writeBinaryStlFile(const std::string &path, const SurfaceMesh &mesh, const 
         const Vec3d &c = mesh.vertices[mesh.triangles[t][2]];
         const double edge_ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
         const double edge_ac[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        double normal[3] = {edge_ab[1] * edge_ac[2] - edge_ab[2] * edge_ac[1],
-                            edge_ab[2] * edge_ac[0] - edge_ab[0] * edge_ac[2],
-                            edge_ab[0] * edge_ac[1] - edge_ab[1] * edge_ac[0]};
-        const double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+        // Explicit fma: the same bytes whether or not the compiler would fuse a*b-c*d by itself.
+        double normal[3] = {std::fma(edge_ab[1], edge_ac[2], -(edge_ab[2] * edge_ac[1])),
+                            std::fma(edge_ab[2], edge_ac[0], -(edge_ab[0] * edge_ac[2])),
+                            std::fma(edge_ab[0], edge_ac[1], -(edge_ab[1] * edge_ac[0]))};
+        const double length =
+            std::sqrt(std::fma(normal[0], normal[0], std::fma(normal[1], normal[1], normal[2] * normal[2])));
         for (double &component : normal)
             component = length > 0.0 ? component / length : 0.0;
 

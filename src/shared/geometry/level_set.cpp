@@ -1,5 +1,6 @@
 #include "level_set.h"
 #include "bodyfit_error.h"
+#include "memory_estimate.h"
 #include "mesh_iterators.h"
 
 #include <tbb/parallel_for.h>
@@ -36,28 +37,33 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
 
     const Real block_length = block_size * spacing;
     const Real block_half_diagonal = 0.5 * block_length * std::sqrt(Real(Dimensions));
-    far_value_ = band_width + 2.0 * block_half_diagonal;
+    far_value_ = band_width; // nodes beyond the band are clamped to it as well
     const Real margin = band_width + 2.0 * spacing;
     origin_ = box.lower.array() - margin;
     const Vecd extent = box.size().array() + 2.0 * margin;
     const Vecd blocks_real = extent / block_length;
-    if ((blocks_real.array() > 1.0e6).any())
-        throw InputError("level-set spacing " + std::to_string(spacing) + " is far too small for shape '" +
-                         shape.name() + "'");
+    const double total_blocks_estimate = (blocks_real.array() + 2.0).prod();
+    requireMemory(total_blocks_estimate * (sizeof(int) + 1.0),
+                  "the level set of '" + shape.name() + "' at spacing " + std::to_string(spacing));
     for (int d = 0; d < Dimensions; ++d)
         number_of_blocks_[d] = static_cast<int>(std::ceil(blocks_real[d])) + 1;
 
     // Which blocks the surface passes near: one exact distance at each block centre.
     const std::size_t total_blocks = numberOfCells(number_of_blocks_);
     block_state_.assign(total_blocks, far_outside);
-    std::vector<Arrayi> block_index(total_blocks);
-    forEachIndexInBox(Arrayi::Zero(), number_of_blocks_, [&](const Arrayi &b) {
-        block_index[linearCellIndex(b, number_of_blocks_)] = b;
-    });
+    auto blockIndex = [&](std::size_t linear) {
+        Arrayi b;
+        for (int d = Dimensions - 1; d >= 0; --d)
+        {
+            b[d] = static_cast<int>(linear % number_of_blocks_[d]);
+            linear /= number_of_blocks_[d];
+        }
+        return b;
+    };
     std::vector<char> near(total_blocks, 0);
     tbb::parallel_for(std::size_t(0), total_blocks, [&](std::size_t n) {
-        const Vecd centre = origin_ + (block_index[n].cast<Real>() + 0.5).matrix() * block_length;
-        const Real distance = shape.signedDistance(centre);
+        const Vecd centre = origin_ + (blockIndex(n).cast<Real>() + 0.5).matrix() * block_length;
+        const Real distance = shape.signedDistanceWithin(centre, band_width + 2.0 * block_half_diagonal);
         near[n] = std::abs(distance) <= band_width + block_half_diagonal;
         if (!near[n])
             block_state_[n] = distance < 0.0 ? far_inside : far_outside;
@@ -71,19 +77,21 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
         }
 
     // Exact signed distance at every node of the band blocks.
+    requireMemory(double(band_blocks.size()) * nodes_per_block_ * (sizeof(Real) + sizeof(Vecd)),
+                  "the narrow band of the level set of '" + shape.name() + "'");
     phi_.resize(band_blocks.size() * nodes_per_block_);
     gradient_.resize(phi_.size());
     const Arrayi local_nodes = Arrayi::Constant(block_size);
     tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
-        const Arrayi first_node = block_index[band_blocks[slot]] * block_size;
+        const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
         forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
             phi_[slot * nodes_per_block_ + linearCellIndex(l, local_nodes)] =
-                shape.signedDistance(nodePosition(first_node + l));
+                shape.signedDistanceWithin(nodePosition(first_node + l), band_width);
         });
     });
     // grad(phi) by central differences; one-sided across the edge of the band.
     tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
-        const Arrayi first_node = block_index[band_blocks[slot]] * block_size;
+        const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
         forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
             const Arrayi node = first_node + l;
             const std::size_t here = slot * nodes_per_block_ + linearCellIndex(l, local_nodes);

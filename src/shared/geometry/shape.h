@@ -19,6 +19,9 @@ class Shape
     virtual bool contains(const Vecd &point) const = 0;
     /** Distance to the surface, negative inside. */
     virtual Real signedDistance(const Vecd &point) const = 0;
+    /** As signedDistance, but a shape may answer +-max_distance for points farther than that
+     *  from its surface: narrow-band queries need no more, and far points are then cheap. */
+    virtual Real signedDistanceWithin(const Vecd &point, Real /*max_distance*/) const { return signedDistance(point); }
     virtual BoundingBox boundingBox() const = 0;
 
   private:

@@ -1,12 +1,11 @@
 #include "lattice_generator.h"
 #include "bodyfit_error.h"
+#include "memory_estimate.h"
 #include "mesh_iterators.h"
 
 #include <tbb/parallel_for.h>
 #include <cmath>
-#include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace bodyfit
 {
@@ -33,20 +32,6 @@ std::uint64_t splitmix64(std::uint64_t x)
 }
 } // namespace
 
-double availableMemoryBytes()
-{
-    std::ifstream meminfo("/proc/meminfo");
-    std::string key;
-    double kilobytes = 0.0;
-    while (meminfo >> key >> kilobytes)
-    {
-        if (key == "MemAvailable:")
-            return kilobytes * 1024.0;
-        meminfo.ignore(256, '\n');
-    }
-    return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
-}
-
 double latticeCellsInBoundingBox(const SPHBody &body)
 {
     const Vecd cells = body.shape().boundingBox().size() / body.dx();
@@ -59,17 +44,11 @@ double latticeCellsInBoundingBox(const SPHBody &body)
 void generateLatticeParticles(SPHBody &body)
 {
     const double upper_bound = latticeCellsInBoundingBox(body);
-    const double needed = upper_bound * estimated_bytes_per_particle;
-    const double available = availableMemoryBytes();
-    if (needed > 0.8 * available || upper_bound > 2.0e9)
-    {
-        std::ostringstream message;
-        message.precision(3);
-        message << "dx = " << body.dx() << " is too small for body '" << body.name() << "': up to "
-                << upper_bound << " particles needing about " << needed / 1.0e9 << " GB, but only "
-                << available / 1.0e9 << " GB of memory is available";
-        throw InputError(message.str());
-    }
+    std::ostringstream what;
+    what << "body '" << body.name() << "' at dx = " << body.dx() << " (up to " << upper_bound << " particles)";
+    requireMemory(upper_bound * estimated_bytes_per_particle, what.str());
+    if (upper_bound > 4.0e9)
+        throw InputError(what.str() + " has more particles than one body can index");
 
     Arrayi lower, upper;
     latticeRange(body, lower, upper);

@@ -21,7 +21,4 @@ void generateLatticeParticles(SPHBody &body);
 /** Adds a seeded random displacement, uniform in [-amplitude, amplitude] per component. The value
  *  for a particle depends only on the seed and its index, so it is the same for any thread count. */
 void perturbPositions(BaseParticles &particles, Real amplitude, std::uint64_t seed);
-
-/** Physical memory available to this process, in bytes. */
-double availableMemoryBytes();
 } // namespace bodyfit
