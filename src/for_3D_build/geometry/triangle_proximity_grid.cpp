@@ -94,6 +94,10 @@ Arrayi TriangleProximityGrid::cellOf(const Vec3d &p) const
 
 Real TriangleProximityGrid::distanceWithin(const Vec3d &p, Real max_distance) const
 {
+    // Every triangle lies within the grid's box, so no search needs to reach beyond it.
+    const Vec3d grid_upper = origin_ + number_of_cells_.cast<Real>().matrix() * cell_size_;
+    const Real farthest = (p - origin_).cwiseAbs().cwiseMax((p - grid_upper).cwiseAbs()).norm();
+    max_distance = std::min(max_distance, farthest);
     Real best_squared = max_distance * max_distance;
     const Arrayi centre = cellOf(p);
     // Rings of cells at Chebyshev distance k; a triangle in ring k+1 is at least k cells away.

@@ -1,0 +1,171 @@
+#include "composite_shape.h"
+#include "icosphere.h"
+#include "level_set_shape.h"
+#include "triangle_mesh_shape.h"
+#include "triangle_proximity_grid.h"
+
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace bodyfit;
+
+namespace
+{
+std::shared_ptr<TriangleMeshShape> icosphere(Real radius, int subdivisions, const Vec3d &centre = Vec3d::Zero())
+{
+    SurfaceMesh mesh = makeIcosphere(radius, subdivisions);
+    for (Vec3d &v : mesh.vertices)
+        v += centre;
+    return std::make_shared<TriangleMeshShape>("icosphere", std::move(mesh));
+}
+
+SurfaceMesh reversed(SurfaceMesh mesh)
+{
+    for (auto &tri : mesh.triangles)
+        std::swap(tri[1], tri[2]);
+    return mesh;
+}
+} // namespace
+
+TEST(ClosestPointOnTriangle, CoversFaceEdgeAndVertexRegions)
+{
+    const Vec3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+    EXPECT_NEAR((closestPointOnTriangle(Vec3d(0.2, 0.2, 3), a, b, c) - Vec3d(0.2, 0.2, 0)).norm(), 0, 1e-15);
+    EXPECT_NEAR((closestPointOnTriangle(Vec3d(-1, -1, 1), a, b, c) - a).norm(), 0, 1e-15);
+    EXPECT_NEAR((closestPointOnTriangle(Vec3d(0.5, -2, 0), a, b, c) - Vec3d(0.5, 0, 0)).norm(), 0, 1e-15);
+    EXPECT_NEAR((closestPointOnTriangle(Vec3d(1, 1, 0), a, b, c) - Vec3d(0.5, 0.5, 0)).norm(), 0, 1e-15);
+    EXPECT_NEAR((closestPointOnTriangle(Vec3d(3, 0.1, 0), a, b, c) - b).norm(), 0, 1e-15);
+}
+
+TEST(TriangleMeshShape, DistanceAndContainmentOfASphereMesh)
+{
+    auto sphere = icosphere(10.0, 5);
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<Real> coordinate(-14.0, 14.0);
+    for (int n = 0; n < 2000; ++n)
+    {
+        const Vecd p(coordinate(random), coordinate(random), coordinate(random));
+        const Real exact = p.norm() - 10.0;
+        if (std::abs(exact) < 0.01)
+            continue; // within the faceting error the sign is the mesh's, not the sphere's
+        EXPECT_EQ(sphere->contains(p), exact < 0.0) << p.transpose();
+        EXPECT_NEAR(sphere->signedDistance(p), exact, 0.01) << p.transpose();
+        const Real bounded = sphere->signedDistanceWithin(p, 1.0);
+        EXPECT_NEAR(bounded, std::abs(exact) < 0.99 ? exact : std::copysign(1.0, exact), 0.011);
+    }
+    EXPECT_NEAR(sphere->enclosedVolume(), 4.0 / 3.0 * M_PI * 1000.0, 0.01 * 4.0 / 3.0 * M_PI * 1000.0);
+}
+
+TEST(TriangleMeshShape, WindingNumberHandlesLatticeAlignedEdgesOverlapsAndCavities)
+{
+    // Simbody's brick has edges and vertices exactly on lattice lines: each must count once.
+    auto brick = TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(1.0, 1.0, 1.0), 2);
+    for (Real x : {-0.5, 0.0, 0.5})
+        for (Real y : {-0.5, 0.0, 0.5})
+        {
+            EXPECT_TRUE(brick->contains(Vecd(x, y, 0.25)));
+            EXPECT_FALSE(brick->contains(Vecd(x, y, 1.25)));
+            EXPECT_FALSE(brick->contains(Vecd(x, y, -1.25)));
+        }
+
+    // Two overlapping spheres in one mesh: the union; a reversed inner sphere: a cavity.
+    SurfaceMesh both = makeIcosphere(1.0, 3), inner = reversed(makeIcosphere(0.5, 3));
+    const SurfaceMesh second = makeIcosphere(1.0, 3);
+    auto append = [](SurfaceMesh &to, const SurfaceMesh &from, const Vec3d &shift) {
+        const int offset = static_cast<int>(to.vertices.size());
+        for (const Vec3d &v : from.vertices)
+            to.vertices.push_back(v + shift);
+        for (auto tri : from.triangles)
+            to.triangles.push_back({tri[0] + offset, tri[1] + offset, tri[2] + offset});
+    };
+    append(both, second, Vec3d(1.2, 0.0, 0.0));
+    TriangleMeshShape overlapping("overlap", both);
+    EXPECT_TRUE(overlapping.contains(Vecd(0.6, 0.0, 0.0)));
+    EXPECT_TRUE(overlapping.contains(Vecd(-0.5, 0.1, 0.1)));
+    EXPECT_TRUE(overlapping.contains(Vecd(1.8, 0.1, 0.1)));
+    EXPECT_FALSE(overlapping.contains(Vecd(0.6, 0.0, 1.0)));
+
+    SurfaceMesh hollow = makeIcosphere(1.0, 3);
+    append(hollow, inner, Vec3d::Zero());
+    TriangleMeshShape shell("hollow", hollow);
+    EXPECT_FALSE(shell.contains(Vecd(0.0, 0.01, 0.02)));
+    EXPECT_TRUE(shell.contains(Vecd(0.0, 0.75, 0.0)));
+    EXPECT_NEAR(shell.signedDistance(Vecd(0.0, 0.0, 0.0)), 0.5, 0.01);
+}
+
+TEST(CompositeShape, AddsAndSubtracts)
+{
+    auto composite = std::make_shared<CompositeShape>("ring");
+    composite->add(icosphere(2.0, 4)).subtract(icosphere(1.0, 4));
+    EXPECT_FALSE(composite->contains(Vecd(0.1, 0.0, 0.0)));
+    EXPECT_TRUE(composite->contains(Vecd(1.5, 0.0, 0.0)));
+    EXPECT_FALSE(composite->contains(Vecd(2.5, 0.0, 0.0)));
+    EXPECT_NEAR(composite->signedDistance(Vecd(1.5, 0.0, 0.0)), -0.5, 0.01);
+    EXPECT_NEAR(composite->signedDistance(Vecd(0.2, 0.0, 0.0)), 0.8, 0.01);
+    EXPECT_NEAR(composite->boundingBox().upper.x(), 2.0, 1e-12);
+}
+
+TEST(LevelSet, MatchesTheExactDistanceAndNormalOfASphereInTheBand)
+{
+    const Real radius = 10.0, dx = 0.5;
+    LevelSetShape level_set(icosphere(radius, 5), dx);
+    std::mt19937_64 random(11);
+    std::uniform_real_distribution<Real> unit(-1.0, 1.0);
+    Real worst_phi = 0.0, worst_normal = 0.0;
+    for (int n = 0; n < 5000; ++n)
+    {
+        Vecd direction(unit(random), unit(random), unit(random));
+        if (direction.norm() < 1e-3)
+            continue;
+        direction.normalize();
+        const Real exact = 3.0 * dx * unit(random); // anywhere within 3 dx of the surface
+        const Vecd p = (radius + exact) * direction;
+        worst_phi = std::max(worst_phi, std::abs(level_set.signedDistance(p) - exact));
+        worst_normal = std::max(worst_normal, (level_set.normal(p) - direction).norm());
+    }
+    EXPECT_LE(worst_phi, 0.1 * dx);
+    EXPECT_LE(worst_normal, 0.05);
+    // Deep inside and far outside, the level set keeps only the sign.
+    EXPECT_LT(level_set.signedDistance(Vecd::Zero()), -3.0 * dx);
+    EXPECT_GT(level_set.signedDistance(Vecd(radius + 20.0, 0.0, 0.0)), 3.0 * dx);
+}
+
+TEST(LevelSet, MemoryGrowsWithSurfaceAreaNotVolume)
+{
+    const Real dx = 0.5;
+    const LevelSetShape small(icosphere(8.0, 4), dx), large(icosphere(16.0, 4), dx);
+    const double band_ratio = double(large.levelSet().numberOfBandBlocks()) / small.levelSet().numberOfBandBlocks();
+    EXPECT_GT(band_ratio, 3.0); // area ratio 4, volume ratio 8
+    EXPECT_LT(band_ratio, 5.0);
+    EXPECT_LT(large.levelSet().numberOfBandBlocks(), large.levelSet().numberOfBlocks() / 2);
+}
+
+TEST(LevelSet, NormalsPointOutwardAtSharpEdgesAndCorners)
+{
+    const Real dx = 0.1;
+    LevelSetShape brick(TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(1.0, 1.0, 1.0), 1), dx);
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<Real> offset(-0.3, 0.3);
+    int checked = 0;
+    for (int n = 0; n < 3000; ++n)
+    {
+        // Points near the 12 edges and 8 corners, inside and outside.
+        Vecd p(offset(random), offset(random), offset(random));
+        const int axis = n % 3;
+        for (int d = 0; d < 3; ++d)
+            if (d != axis || n % 4 == 0)
+                p[d] += (random() % 2 ? 1.0 : -1.0);
+        const Vecd normal = brick.normal(p);
+        // The outward direction at a corner region is a positive combination of the face normals
+        // whose faces the point is near: the normal must agree in sign on every such axis.
+        for (int d = 0; d < 3; ++d)
+            if (std::abs(p[d]) > 1.0 + 0.5 * dx)
+            {
+                EXPECT_GT(normal[d] * p[d], 0.0) << p.transpose() << " normal " << normal.transpose();
+                ++checked;
+            }
+        EXPECT_GT(normal.dot(p), 0.0) << p.transpose(); // convex and centred: outward means away from 0
+        EXPECT_NEAR(normal.norm(), 1.0, 1e-9) << p.transpose();
+    }
+    EXPECT_GT(checked, 500);
+}

@@ -1,0 +1,114 @@
+#include "icosphere.h"
+#include "lattice_generator.h"
+#include "relaxation_diagnostics.h"
+#include "relaxation_step.h"
+#include "triangle_mesh_shape.h"
+
+#include <gtest/gtest.h>
+
+using namespace bodyfit;
+
+namespace
+{
+std::shared_ptr<LevelSetShape> sphereLevelSet(Real radius, Real dx)
+{
+    return std::make_shared<LevelSetShape>(std::make_shared<TriangleMeshShape>("sphere", makeIcosphere(radius, 4)), dx);
+}
+
+std::vector<Vecd> relaxedPositions(int threads, std::uint64_t seed, int steps)
+{
+    const Real dx = 1.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    system.setThreads(threads);
+    SPHBody body(system, "sphere", sphereLevelSet(6.0, dx));
+    generateLatticeParticles(body);
+    perturbPositions(body.particles(), 0.25 * dx, seed);
+    InnerRelation inner(body);
+    RelaxationStep relaxation(inner);
+    for (int step = 0; step < steps; ++step)
+        relaxation.exec();
+    return body.particles().positions();
+}
+} // namespace
+
+TEST(Relaxation, KernelGradientSumVanishesInsideAPerfectLattice)
+{
+    const Real dx = 0.5;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    SPHBody body(system, "sphere", sphereLevelSet(5.0, dx));
+    generateLatticeParticles(body);
+    InnerRelation inner(body);
+    const RelaxationDiagnostics d = measureRelaxation(inner, 0, 0.0);
+    EXPECT_GT(d.interior_particles, 1000u);
+    EXPECT_LT(d.residual_interior, 1e-12);
+    EXPECT_GT(d.residual_surface, 0.1); // the surface layer misses its outside neighbours
+    EXPECT_NEAR(d.spacing_mean, 1.0, 1e-12);
+    EXPECT_NEAR(d.spacing_min, 1.0, 1e-12);
+    EXPECT_EQ(d.particles_outside, 0u);
+}
+
+TEST(Relaxation, LatticeFillsTheSphereWithTheExpectedCount)
+{
+    const Real dx = 0.5, radius = 5.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    SPHBody body(system, "sphere", sphereLevelSet(radius, dx));
+    generateLatticeParticles(body);
+    const double expected = 4.0 / 3.0 * M_PI * std::pow(radius / dx, 3);
+    EXPECT_NEAR(body.particles().size() / expected, 1.0, 0.03);
+    for (std::size_t i = 0; i < body.particles().size(); ++i)
+    {
+        ASSERT_LT(body.particles().positions()[i].norm(), radius);
+        ASSERT_DOUBLE_EQ(body.particles().volumes()[i], dx * dx * dx);
+    }
+}
+
+TEST(Relaxation, SurfaceBoundingPutsAnOutsideParticleOnTheHalfSpacingSurface)
+{
+    const Real dx = 0.5, radius = 5.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    SPHBody body(system, "sphere", sphereLevelSet(radius, dx));
+    BaseParticles &particles = body.particles();
+    particles.resize(3);
+    const Vecd direction = Vecd(1.0, 2.0, -0.5).normalized();
+    particles.positions()[0] = (radius + 0.3 * dx) * direction;  // outside
+    particles.positions()[1] = (radius - 0.2 * dx) * direction;  // inside, beyond -dx/2
+    particles.positions()[2] = (radius - 2.0 * dx) * direction;  // deep enough: untouched
+    SimpleDynamics<SurfaceBounding> bounding(body);
+    bounding.exec();
+    const LevelSet &level_set = body.shape().levelSet();
+    EXPECT_NEAR(level_set.probeSignedDistance(particles.positions()[0]), -0.5 * dx, 0.01 * dx);
+    EXPECT_NEAR(level_set.probeSignedDistance(particles.positions()[1]), -0.5 * dx, 0.01 * dx);
+    EXPECT_NEAR((particles.positions()[2] - (radius - 2.0 * dx) * direction).norm(), 0.0, 1e-15);
+    EXPECT_NEAR(particles.positions()[0].normalized().dot(direction), 1.0, 1e-4);
+}
+
+TEST(Relaxation, SameSeedAndThreadsGiveTheSamePositions)
+{
+    const auto first = relaxedPositions(2, 7, 15);
+    const auto again = relaxedPositions(2, 7, 15);
+    const auto one_thread = relaxedPositions(1, 7, 15);
+    const auto other_seed = relaxedPositions(2, 8, 15);
+    ASSERT_EQ(first.size(), again.size());
+    EXPECT_TRUE(first == again);
+    EXPECT_TRUE(first == one_thread); // gather-only sums: thread count does not change the result
+    EXPECT_FALSE(first == other_seed);
+}
+
+TEST(Relaxation, ReducesTheConsistencyResidualOfARandomStart)
+{
+    const Real dx = 1.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-12.0), Vecd::Constant(12.0)), dx);
+    SPHBody body(system, "sphere", sphereLevelSet(9.0, dx));
+    generateLatticeParticles(body);
+    perturbPositions(body.particles(), 0.25 * dx, 1);
+    InnerRelation inner(body);
+    RelaxationStep relaxation(inner);
+    const RelaxationDiagnostics start = measureRelaxation(inner, 0, 0.0);
+    for (int step = 0; step < 60; ++step)
+        relaxation.exec();
+    const RelaxationDiagnostics end = measureRelaxation(inner, 60, relaxation.lastTimeStep());
+    EXPECT_LT(end.residual_interior, 0.2 * start.residual_interior);
+    EXPECT_LT(end.surface_distance, 0.3 * start.surface_distance);
+    EXPECT_GT(end.spacing_min, start.spacing_min);
+    EXPECT_EQ(end.particles_outside, 0u);
+}
