@@ -2,7 +2,7 @@
 #include "icosphere.h"
 #include "level_set_shape.h"
 #include "triangle_mesh_shape.h"
-#include "triangle_proximity_grid.h"
+#include "triangle_distance_tree.h"
 
 #include <gtest/gtest.h>
 #include <random>

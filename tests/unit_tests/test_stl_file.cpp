@@ -170,7 +170,8 @@ TEST(StlFile, AsciiTetrahedronIsWelded)
 TEST(StlFile, AsciiKeywordsIgnoreCaseAndNumbersMayHaveSignsAndExponents)
 {
     const std::string path = stlTestPath("ascii_upper_case.stl");
-    writeFileBytes(path, "SOLID part\r\nFACET NORMAL 0 0 1\r\nOUTER LOOP\r\nVERTEX +1.5e1 -0 0\r\n"
+    writeFileBytes(path, "\xEF\xBB\xBF" // byte order mark
+                         "SOLID part\r\nFACET NORMAL 0 0 1\r\nOUTER LOOP\r\nVERTEX +1.5e1 -0 0\r\n"
                          "VERTEX 0 2.5E-1 0\r\nVERTEX 0 0 0\r\nENDLOOP\r\nENDFACET\r\nENDSOLID part\r\n");
     const SurfaceMesh mesh = readStlFile(path);
     ASSERT_EQ(mesh.triangles.size(), 1u);

@@ -42,7 +42,7 @@ SurfaceMesh validated(const std::string &name, SurfaceMesh mesh)
 } // namespace
 
 TriangleMeshShape::TriangleMeshShape(const std::string &name, SurfaceMesh mesh)
-    : Shape(name), mesh_(validated(name, std::move(mesh))), containment_(mesh_), proximity_(mesh_)
+    : Shape(name), mesh_(validated(name, std::move(mesh))), containment_(mesh_), distance_tree_(mesh_)
 {
     for (const Vec3d &v : mesh_.vertices)
         box_.add(v);
@@ -100,7 +100,7 @@ Real TriangleMeshShape::signedDistance(const Vecd &point) const
 
 Real TriangleMeshShape::signedDistanceWithin(const Vecd &point, Real max_distance) const
 {
-    const Real distance = proximity_.distanceWithin(point, max_distance);
+    const Real distance = distance_tree_.distanceWithin(point, max_distance);
     return containment_.contains(point) ? -distance : distance;
 }
 

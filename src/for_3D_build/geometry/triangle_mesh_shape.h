@@ -1,13 +1,13 @@
 // A shape bounded by a closed triangle surface: an STL file or one of Simbody's primitive meshes.
-// Primitive meshes come from Simbody's PolygonalMesh. Distances come from a bucket grid of the
-// triangles searched within a radius (Simbody's OBB-tree nearest-point query costs about a
-// millisecond on an 80 k-triangle sphere, too slow for a level set); the sign comes from a
+// Primitive meshes come from Simbody's PolygonalMesh. Distances come from a bounding-volume tree
+// searched within a radius (Simbody's OBB-tree nearest-point query takes about a millisecond per
+// point on an 80 k-triangle sphere, too slow for a level set); the sign comes from a
 // winding-number ray test, which unlike the nearest face's normal is right at sharp edges.
 #pragma once
 
 #include "shape.h"
 #include "stl_file.h"
-#include "triangle_proximity_grid.h"
+#include "triangle_distance_tree.h"
 #include "vertical_ray_containment.h"
 
 #include <memory>
@@ -42,6 +42,6 @@ class TriangleMeshShape : public Shape
     SurfaceMesh mesh_;
     BoundingBox box_;
     VerticalRayContainment containment_;
-    TriangleProximityGrid proximity_;
+    TriangleDistanceTree distance_tree_;
 };
 } // namespace bodyfit

@@ -63,7 +63,7 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
     std::vector<char> near(total_blocks, 0);
     tbb::parallel_for(std::size_t(0), total_blocks, [&](std::size_t n) {
         const Vecd centre = origin_ + (blockIndex(n).cast<Real>() + 0.5).matrix() * block_length;
-        const Real distance = shape.signedDistanceWithin(centre, band_width + 2.0 * block_half_diagonal);
+        const Real distance = shape.signedDistanceWithin(centre, 1.01 * (band_width + block_half_diagonal));
         near[n] = std::abs(distance) <= band_width + block_half_diagonal;
         if (!near[n])
             block_state_[n] = distance < 0.0 ? far_inside : far_outside;

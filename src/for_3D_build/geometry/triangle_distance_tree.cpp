@@ -1,0 +1,150 @@
+#include "triangle_distance_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace bodyfit
+{
+namespace
+{
+constexpr int triangles_per_leaf = 4;
+}
+
+Vec3d closestPointOnTriangle(const Vec3d &p, const Vec3d &a, const Vec3d &b, const Vec3d &c)
+{
+    const Vec3d ab = b - a, ac = c - a, ap = p - a;
+    const Real d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0.0 && d2 <= 0.0)
+        return a;
+    const Vec3d bp = p - b;
+    const Real d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0.0 && d4 <= d3)
+        return b;
+    const Real vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+        return a + (d1 / (d1 - d3)) * ab;
+    const Vec3d cp = p - c;
+    const Real d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0.0 && d5 <= d6)
+        return c;
+    const Real vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+        return a + (d2 / (d2 - d6)) * ac;
+    const Real va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+        return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    const Real denominator = va + vb + vc;
+    if (!(std::abs(denominator) > 0.0)) // degenerate triangle: the nearest vertex will do
+    {
+        const Real da = (p - a).squaredNorm(), db = (p - b).squaredNorm(), dc = (p - c).squaredNorm();
+        return da <= db && da <= dc ? a : (db <= dc ? b : c);
+    }
+    return a + (vb / denominator) * ab + (vc / denominator) * ac;
+}
+
+TriangleDistanceTree::TriangleDistanceTree(const SurfaceMesh &mesh) : mesh_(mesh)
+{
+    const int n = static_cast<int>(mesh.triangles.size());
+    triangle_order_.resize(n);
+    std::vector<Vec3d> centroids(n);
+    for (int t = 0; t < n; ++t)
+    {
+        triangle_order_[t] = t;
+        const auto &tri = mesh.triangles[t];
+        centroids[t] = (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
+    }
+    nodes_.reserve(2 * (n / triangles_per_leaf + 1));
+    if (n > 0)
+        build(0, n, centroids);
+}
+
+int TriangleDistanceTree::build(int begin, int end, std::vector<Vec3d> &centroids)
+{
+    const int index = static_cast<int>(nodes_.size());
+    nodes_.push_back(Node());
+    Vec3d lower = Vec3d::Constant(std::numeric_limits<Real>::max()), upper = -lower;
+    Vec3d centroid_lower = lower, centroid_upper = upper;
+    for (int k = begin; k < end; ++k)
+    {
+        const auto &tri = mesh_.triangles[triangle_order_[k]];
+        for (int v = 0; v < 3; ++v)
+        {
+            lower = lower.cwiseMin(mesh_.vertices[tri[v]]);
+            upper = upper.cwiseMax(mesh_.vertices[tri[v]]);
+        }
+        centroid_lower = centroid_lower.cwiseMin(centroids[triangle_order_[k]]);
+        centroid_upper = centroid_upper.cwiseMax(centroids[triangle_order_[k]]);
+    }
+    nodes_[index].lower = lower;
+    nodes_[index].upper = upper;
+    if (end - begin <= triangles_per_leaf)
+    {
+        nodes_[index].first = begin;
+        nodes_[index].count = end - begin;
+        return index;
+    }
+    // Median split along the longest extent of the centroids.
+    int axis;
+    (centroid_upper - centroid_lower).maxCoeff(&axis);
+    const int middle = begin + (end - begin) / 2;
+    std::nth_element(triangle_order_.begin() + begin, triangle_order_.begin() + middle, triangle_order_.begin() + end,
+                     [&](int a, int b) { return centroids[a][axis] < centroids[b][axis]; });
+    const int left = build(begin, middle, centroids);
+    const int right = build(middle, end, centroids);
+    nodes_[index].left = left;
+    nodes_[index].right = right;
+    return index;
+}
+
+Real TriangleDistanceTree::squaredDistanceToBox(const Vec3d &p, const Node &node)
+{
+    const Vec3d gap = (node.lower - p).cwiseMax(p - node.upper).cwiseMax(Vec3d::Zero());
+    return gap.squaredNorm();
+}
+
+Real TriangleDistanceTree::distanceWithin(const Vec3d &p, Real max_distance) const
+{
+    if (nodes_.empty())
+        return max_distance;
+    // The root box bounds every triangle, so nothing is farther than its farthest corner.
+    const Node &root = nodes_[0];
+    max_distance = std::min(max_distance, (p - root.lower).cwiseAbs().cwiseMax((p - root.upper).cwiseAbs()).norm());
+    Real best_squared = max_distance * max_distance;
+
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0)
+    {
+        const Node &node = nodes_[stack[--top]];
+        if (squaredDistanceToBox(p, node) >= best_squared)
+            continue;
+        if (node.count > 0)
+        {
+            for (int k = node.first; k < node.first + node.count; ++k)
+            {
+                const auto &tri = mesh_.triangles[triangle_order_[k]];
+                const Vec3d q =
+                    closestPointOnTriangle(p, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]]);
+                best_squared = std::min(best_squared, (p - q).squaredNorm());
+            }
+            continue;
+        }
+        // Push the farther child first so the nearer one is searched first and tightens the bound.
+        const int left = node.left, right = node.right;
+        const Real dl = squaredDistanceToBox(p, nodes_[left]), dr = squaredDistanceToBox(p, nodes_[right]);
+        if (dl <= dr)
+        {
+            stack[top++] = right;
+            stack[top++] = left;
+        }
+        else
+        {
+            stack[top++] = left;
+            stack[top++] = right;
+        }
+    }
+    return std::sqrt(best_squared);
+}
+} // namespace bodyfit
