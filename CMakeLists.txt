@@ -34,10 +34,10 @@ target_include_directories(bodyfit SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_compile_options(bodyfit PRIVATE -Wall -Wextra)
 target_compile_definitions(bodyfit PUBLIC BODYFIT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+enable_testing() # before assets/generators, which adds a ctest
 add_subdirectory(assets/generators)
 
 if(BODYFIT_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(BODYFIT_BUILD_BENCH)
