@@ -1,1 +1,3 @@
-# benchmarks: see bench_sphere_relaxation.cpp
+# Benchmarks measure speed and memory; they are built with the project but are not tests.
+add_executable(bench_sphere_relaxation bench_sphere_relaxation.cpp)
+target_link_libraries(bench_sphere_relaxation PRIVATE bodyfit)
