@@ -83,7 +83,7 @@ try
                 "266 MB peak = 7.9 kB per particle)\n");
     return 0;
 }
-catch (const InputError &error)
+catch (const std::exception &error)
 {
     std::cerr << "error: " << error.what() << "\n";
     return 2;

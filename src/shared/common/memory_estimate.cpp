@@ -1,6 +1,7 @@
 #include "memory_estimate.h"
 #include "bodyfit_error.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <sys/resource.h>
@@ -27,6 +28,26 @@ double peakResidentMemoryBytes()
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return static_cast<double>(usage.ru_maxrss) * 1024.0; // Linux reports kilobytes
+}
+
+double latticeCellsInBox(const BoundingBox &box, Real dx)
+{
+    const Vecd cells = box.size() / dx;
+    double count = 1.0;
+    for (int d = 0; d < Dimensions; ++d)
+        count *= std::ceil(cells[d]) + 1.0;
+    return count;
+}
+
+void requireMemoryForParticles(const BoundingBox &box, Real dx, const std::string &body_name)
+{
+    const double particles = latticeCellsInBox(box, dx);
+    std::ostringstream what;
+    what.precision(3);
+    what << "the particles of '" << body_name << "' at dx = " << dx << " (up to " << particles << ")";
+    requireMemory(particles * estimated_bytes_per_particle, what.str());
+    if (particles > 4.0e9)
+        throw InputError(what.str() + " are more than one body can index: choose a larger dx");
 }
 
 void requireMemory(double bytes, const std::string &what)

@@ -2,10 +2,22 @@
 // reported as such instead of ending in std::bad_alloc or the out-of-memory killer.
 #pragma once
 
+#include "base_data_type.h"
+#include "bounding_box.h"
+
 #include <string>
 
 namespace bodyfit
 {
+/** Rough bytes per particle of a relaxation run: the variables and the neighbour search. */
+constexpr double estimated_bytes_per_particle = 256;
+
+/** Lattice cells of spacing dx in a box: an upper bound on the particles that fill it. */
+double latticeCellsInBox(const BoundingBox &box, Real dx);
+
+/** Throws InputError when the particles of a body with this box at spacing dx would not fit. */
+void requireMemoryForParticles(const BoundingBox &box, Real dx, const std::string &body_name);
+
 /** Physical memory available to this process now, in bytes. */
 double availableMemoryBytes();
 

@@ -5,7 +5,6 @@
 
 #include <tbb/parallel_for.h>
 #include <cmath>
-#include <sstream>
 
 namespace bodyfit
 {
@@ -32,23 +31,9 @@ std::uint64_t splitmix64(std::uint64_t x)
 }
 } // namespace
 
-double latticeCellsInBoundingBox(const SPHBody &body)
-{
-    const Vecd cells = body.shape().boundingBox().size() / body.dx();
-    double count = 1.0;
-    for (int d = 0; d < Dimensions; ++d)
-        count *= std::ceil(cells[d]) + 1.0;
-    return count;
-}
-
 void generateLatticeParticles(SPHBody &body)
 {
-    const double upper_bound = latticeCellsInBoundingBox(body);
-    std::ostringstream what;
-    what << "body '" << body.name() << "' at dx = " << body.dx() << " (up to " << upper_bound << " particles)";
-    requireMemory(upper_bound * estimated_bytes_per_particle, what.str());
-    if (upper_bound > 4.0e9)
-        throw InputError(what.str() + " has more particles than one body can index");
+    requireMemoryForParticles(body.shape().boundingBox(), body.dx(), body.name());
 
     Arrayi lower, upper;
     latticeRange(body, lower, upper);

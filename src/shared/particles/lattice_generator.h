@@ -8,12 +8,6 @@
 
 namespace bodyfit
 {
-/** Rough bytes per particle of a relaxation run: the variables and the neighbour search. */
-constexpr std::size_t estimated_bytes_per_particle = 256;
-
-/** Number of lattice cells in the body's bounding box: an upper bound on the particle count. */
-double latticeCellsInBoundingBox(const SPHBody &body);
-
 /** Fills the body with lattice particles. Estimates the memory first and throws InputError if
  *  the particles would not fit in the memory this machine has. */
 void generateLatticeParticles(SPHBody &body);

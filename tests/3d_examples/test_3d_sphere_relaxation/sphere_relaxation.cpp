@@ -116,3 +116,8 @@ catch (const InputError &error)
     std::cerr << "error: " << error.what() << "\n";
     return 2;
 }
+catch (const std::exception &error)
+{
+    std::cerr << "internal error: " << error.what() << "\n";
+    return 3;
+}
