@@ -15,9 +15,11 @@
 #include "sph_body.h"
 
 #include "inner_relation.h"
+#include "relaxation_loop.h"
 #include "relaxation_step.h"
 
 #include "relaxation_diagnostics.h"
 #include "run_summary.h"
 
+#include "body_output.h"
 #include "particle_output.h"

@@ -1,0 +1,16 @@
+// The files a relaxation case leaves in the output folder, all named after a prefix:
+//   <prefix>_particles.vtp     ParaView: points with Volume, Phi, Normal and the other variables
+//   <prefix>_particles.csv     x,y,z,volume,... one row per particle
+//   <prefix>_particles.reload  binary positions and volumes, read back bit for bit by --reload
+//   <prefix>_history.csv       the diagnostics history
+#pragma once
+
+#include "relaxation_diagnostics.h"
+#include "sph_body.h"
+
+#include <string>
+
+namespace bodyfit
+{
+void writeRelaxationOutput(const SPHBody &body, const DiagnosticsHistory &history, const std::string &prefix);
+} // namespace bodyfit
