@@ -5,6 +5,7 @@
 #include "triangle_mesh_shape.h"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 
 using namespace bodyfit;
 
@@ -111,4 +112,30 @@ TEST(Relaxation, ReducesTheConsistencyResidualOfARandomStart)
     EXPECT_LT(end.surface_distance, 0.3 * start.surface_distance);
     EXPECT_GT(end.spacing_min, start.spacing_min);
     EXPECT_EQ(end.particles_outside, 0u);
+}
+
+TEST(Relaxation, SortingByCellKeepsTheConfiguration)
+{
+    const Real dx = 1.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    SPHBody body(system, "sphere", sphereLevelSet(6.0, dx));
+    generateLatticeParticles(body);
+    perturbPositions(body.particles(), 0.25 * dx, 3);
+    auto &marker = body.particles().registerVariable<Real>("Marker");
+    for (std::size_t i = 0; i < marker.size(); ++i)
+        marker[i] = body.particles().positions()[i].x() + 100.0 * body.particles().positions()[i].z();
+    auto before = body.particles().positions();
+    InnerRelation inner(body);
+    inner.sortParticlesByCell();
+    const auto &after = body.particles().positions();
+    for (std::size_t i = 0; i < after.size(); ++i) // each variable moved with its particle
+        ASSERT_EQ(marker[i], after[i].x() + 100.0 * after[i].z());
+    const auto &order = inner.cellLinkedList().particlesInCellOrder();
+    for (std::size_t k = 0; k < order.size(); ++k)
+        ASSERT_EQ(order[k], k); // now in cell order
+    auto less = [](const Vecd &a, const Vecd &b) { return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3); };
+    auto sorted_after = after;
+    std::sort(before.begin(), before.end(), less);
+    std::sort(sorted_after.begin(), sorted_after.end(), less);
+    EXPECT_TRUE(before == sorted_after);
 }

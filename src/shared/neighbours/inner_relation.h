@@ -19,6 +19,16 @@ class InnerRelation
 
     void update() { cell_list_.build(body_.particles().positions()); }
 
+    /** Reorders every particle variable into cell order, so that particles close in space are close
+     *  in memory, and rebuilds the list. Particle indices change; the configuration does not. */
+    void sortParticlesByCell()
+    {
+        update();
+        const auto &order = cell_list_.particlesInCellOrder();
+        body_.particles().reorder(std::vector<std::size_t>(order.begin(), order.end()));
+        update();
+    }
+
     /** f(j, r_i - r_j, |r_i - r_j|) for every neighbour j of particle i. */
     template <typename Function>
     void forEachNeighbor(std::size_t i, const Function &f) const
