@@ -58,7 +58,7 @@ try
     const RunOptions &run = command_line.options();
 
     Timer timer;
-    auto mesh = TriangleMeshShape::fromStlFile(assetPath("sphere_R40.stl"));
+    auto mesh = TriangleMeshShape::fromFile(assetPath("sphere_R40.stl"));
     const double read_seconds = timer.lap();
     const Timing one = relaxSphere(mesh, run.resolution, run.steps, 1);
     const Timing two = relaxSphere(mesh, run.resolution, run.steps, 2);

@@ -69,9 +69,9 @@ TEST(BadInput, MeshesWithoutTrianglesOrWithNonFiniteVertices)
     SurfaceMesh mesh = makeIcosphere(1.0, 1);
     mesh.vertices[3].x() = std::nan("");
     EXPECT_NE(inputErrorOf([&] { TriangleMeshShape shape("nan", mesh); }).find("NaN"), std::string::npos);
-    EXPECT_NE(inputErrorOf([] { TriangleMeshShape::fromStlFile("/nonexistent/mesh.stl"); }).find("/nonexistent/mesh.stl"),
+    EXPECT_NE(inputErrorOf([] { TriangleMeshShape::fromFile("/nonexistent/mesh.stl"); }).find("/nonexistent/mesh.stl"),
               std::string::npos);
-    EXPECT_NE(inputErrorOf([] { TriangleMeshShape::fromStlFile("x.stl", Vec3d::Zero(), -1.0); }).find("scale"),
+    EXPECT_NE(inputErrorOf([] { TriangleMeshShape::fromFile("x.stl", Vec3d::Zero(), -1.0); }).find("scale"),
               std::string::npos);
     EXPECT_NE(inputErrorOf([] { CompositeShape("nothing").signedDistance(Vecd::Zero()); }).find("no shape"),
               std::string::npos);

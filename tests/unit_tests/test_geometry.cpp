@@ -2,9 +2,11 @@
 #include "icosphere.h"
 #include "level_set_shape.h"
 #include "triangle_mesh_shape.h"
+#include "bodyfit_error.h"
 #include "triangle_distance_tree.h"
 
 #include <gtest/gtest.h>
+#include <fstream>
 #include <random>
 
 using namespace bodyfit;
@@ -168,4 +170,25 @@ TEST(LevelSet, NormalsPointOutwardAtSharpEdgesAndCorners)
         EXPECT_NEAR(normal.norm(), 1.0, 1e-9) << p.transpose();
     }
     EXPECT_GT(checked, 500);
+}
+
+TEST(SurfaceMeshFile, ReadsObjThroughSimbodyAndRejectsUnknownFormats)
+{
+    const std::string path = std::string(BODYFIT_TEST_DATA_DIR) + "/cube.obj";
+    {
+        std::ofstream obj(path);
+        obj << "# unit cube, quads\n";
+        for (int v = 0; v < 8; ++v)
+            obj << "v " << (v & 1) << " " << ((v >> 1) & 1) << " " << ((v >> 2) & 1) << "\n";
+        // Outward-facing quads (1-based vertex numbers).
+        obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+    }
+    auto cube = TriangleMeshShape::fromFile(path, Vec3d(1.0, 0.0, 0.0), 2.0);
+    EXPECT_EQ(cube->surfaceMesh().triangles.size(), 12u);
+    EXPECT_NEAR(cube->enclosedVolume(), 8.0, 1e-12);
+    EXPECT_TRUE(cube->contains(Vecd(2.0, 1.0, 1.0)));
+    EXPECT_FALSE(cube->contains(Vecd(0.5, 1.0, 1.0)));
+    EXPECT_NEAR(cube->signedDistance(Vecd(2.0, 1.0, 1.0)), -1.0, 1e-12);
+    EXPECT_THROW(TriangleMeshShape::fromFile(std::string(BODYFIT_TEST_DATA_DIR) + "/mesh.step"), InputError);
+    EXPECT_THROW(TriangleMeshShape::fromFile(std::string(BODYFIT_TEST_DATA_DIR) + "/missing.obj"), InputError);
 }

@@ -49,14 +49,14 @@ TriangleMeshShape::TriangleMeshShape(const std::string &name, SurfaceMesh mesh)
 }
 
 
-std::shared_ptr<TriangleMeshShape> TriangleMeshShape::fromStlFile(const std::string &path,
+std::shared_ptr<TriangleMeshShape> TriangleMeshShape::fromFile(const std::string &path,
                                                                   const Vec3d &translation, Real scale)
 {
     if (!(scale > 0.0) || !std::isfinite(scale))
         throw InputError("scale must be a positive finite number, got " + std::to_string(scale));
     if (!translation.allFinite())
         throw InputError("translation must be finite");
-    SurfaceMesh mesh = readStlFile(path);
+    SurfaceMesh mesh = readSurfaceMesh(path);
     for (Vec3d &v : mesh.vertices)
         v = scale * v + translation;
     return std::make_shared<TriangleMeshShape>(path, std::move(mesh));

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "shape.h"
-#include "stl_file.h"
+#include "surface_mesh_file.h"
 #include "triangle_distance_tree.h"
 #include "vertical_ray_containment.h"
 
@@ -17,8 +17,8 @@ namespace bodyfit
 class TriangleMeshShape : public Shape
 {
   public:
-    /** Reads an STL file; vertices become scale * v + translation. */
-    static std::shared_ptr<TriangleMeshShape> fromStlFile(const std::string &path,
+    /** Reads a mesh file (.stl, .obj, .vtp); vertices become scale * v + translation. */
+    static std::shared_ptr<TriangleMeshShape> fromFile(const std::string &path,
                                                           const Vec3d &translation = Vec3d::Zero(),
                                                           Real scale = 1.0);
     /** Simbody's primitive meshes; resolution as in SimTK::PolygonalMesh::create*Mesh. */

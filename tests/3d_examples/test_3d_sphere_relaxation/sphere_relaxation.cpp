@@ -40,7 +40,7 @@ try
 
     // 2. The surface mesh from STL, and its narrow-band level set.
     Timer timer;
-    auto sphere_mesh = TriangleMeshShape::fromStlFile(assetPath("sphere_R40.stl"));
+    auto sphere_mesh = TriangleMeshShape::fromFile(assetPath("sphere_R40.stl"));
     SPHBody body(system, "Sphere", std::make_shared<LevelSetShape>(sphere_mesh, dx));
     const double level_set_seconds = timer.lap();
 
