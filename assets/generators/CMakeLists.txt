@@ -1,14 +1,29 @@
-# Programs that regenerate the files in assets/ (see assets/README.md).
-add_executable(make_sphere_stl make_sphere_stl.cpp)
-target_link_libraries(make_sphere_stl PRIVATE bodyfit)
+# Programs that regenerate the files in assets/ (see assets/README.md): every make_<name>.cpp here
+# becomes the program make_<name>, and every <name>.cmake beside it adds that asset's tests.
+file(GLOB BODYFIT_ASSET_GENERATORS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_*.cpp)
+foreach(source ${BODYFIT_ASSET_GENERATORS})
+  get_filename_component(generator ${source} NAME_WE)
+  add_executable(${generator} ${source})
+  target_link_libraries(${generator} PRIVATE bodyfit)
+endforeach()
 
-if(BODYFIT_BUILD_TESTS)
-  # The committed asset must be exactly what the generator makes today: regenerate, then compare.
-  add_test(NAME asset_sphere_R40_generate
-    COMMAND make_sphere_stl ${CMAKE_CURRENT_BINARY_DIR}/sphere_R40.stl --radius 40 --subdivisions 6)
-  set_tests_properties(asset_sphere_R40_generate PROPERTIES FIXTURES_SETUP asset_sphere_R40)
-  add_test(NAME asset_sphere_R40_reproducible
-    COMMAND ${CMAKE_COMMAND} -E compare_files
-      ${CMAKE_CURRENT_BINARY_DIR}/sphere_R40.stl ${CMAKE_SOURCE_DIR}/assets/sphere_R40.stl)
-  set_tests_properties(asset_sphere_R40_reproducible PROPERTIES FIXTURES_REQUIRED asset_sphere_R40)
-endif()
+# bodyfit_add_asset_check(NAME GENERATOR ASSET ARGS...): ctest that runs the generator into the
+# build folder and compares its output byte for byte with the committed assets/ASSET.
+function(bodyfit_add_asset_check name generator asset)
+  if(NOT BODYFIT_BUILD_TESTS)
+    return()
+  endif()
+  add_test(NAME asset_${name}_generate
+    COMMAND ${generator} ${CMAKE_CURRENT_BINARY_DIR}/${asset} ${ARGN})
+  set_tests_properties(asset_${name}_generate PROPERTIES FIXTURES_SETUP asset_${name})
+  add_test(NAME asset_${name}_reproducible
+    COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/${asset} ${CMAKE_SOURCE_DIR}/assets/${asset})
+  set_tests_properties(asset_${name}_reproducible PROPERTIES FIXTURES_REQUIRED asset_${name})
+endfunction()
+
+bodyfit_add_asset_check(sphere_R40 make_sphere_stl sphere_R40.stl --radius 40 --subdivisions 6)
+
+file(GLOB BODYFIT_ASSET_CHECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(check ${BODYFIT_ASSET_CHECKS})
+  include(${check})
+endforeach()
