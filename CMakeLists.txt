@@ -36,6 +36,7 @@ target_compile_definitions(bodyfit PUBLIC BODYFIT_SOURCE_DIR="${CMAKE_CURRENT_SO
 
 enable_testing() # before assets/generators, which adds a ctest
 add_subdirectory(assets/generators)
+add_subdirectory(modules)
 
 if(BODYFIT_BUILD_TESTS)
   add_subdirectory(tests)
