@@ -3,7 +3,7 @@
 #include "level_set_shape.h"
 #include "triangle_mesh_shape.h"
 #include "bodyfit_error.h"
-#include "triangle_distance_tree.h"
+#include "triangle_tree.h"
 
 #include <gtest/gtest.h>
 #include <fstream>
@@ -184,7 +184,8 @@ TEST(SurfaceMeshFile, ReadsObjThroughSimbodyAndRejectsUnknownFormats)
         obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
     }
     auto cube = TriangleMeshShape::fromFile(path, Vec3d(1.0, 0.0, 0.0), 2.0);
-    EXPECT_EQ(cube->surfaceMesh().triangles.size(), 12u);
+    EXPECT_EQ(cube->numberOfTriangles(), 12u);
+    EXPECT_TRUE(cube->repairReport().isClosed());
     EXPECT_NEAR(cube->enclosedVolume(), 8.0, 1e-12);
     EXPECT_TRUE(cube->contains(Vecd(2.0, 1.0, 1.0)));
     EXPECT_FALSE(cube->contains(Vecd(0.5, 1.0, 1.0)));

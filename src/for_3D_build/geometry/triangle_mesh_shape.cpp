@@ -2,6 +2,7 @@
 #include "bodyfit_error.h"
 
 #include <Simbody.h>
+#include <algorithm>
 #include <limits>
 
 namespace bodyfit
@@ -25,7 +26,7 @@ SurfaceMesh surfaceMeshFromPolygonalMesh(const SimTK::PolygonalMesh &polygons, c
     }
     return mesh;
 }
-SurfaceMesh validated(const std::string &name, SurfaceMesh mesh)
+const SurfaceMesh &validated(const std::string &name, const SurfaceMesh &mesh)
 {
     if (mesh.triangles.empty())
         throw InputError("mesh '" + name + "' has no triangles (empty mesh)");
@@ -41,13 +42,106 @@ SurfaceMesh validated(const std::string &name, SurfaceMesh mesh)
 }
 } // namespace
 
-TriangleMeshShape::TriangleMeshShape(const std::string &name, SurfaceMesh mesh)
-    : Shape(name), mesh_(validated(name, std::move(mesh))), containment_(mesh_), distance_tree_(mesh_)
+namespace
 {
-    for (const Vec3d &v : mesh_.vertices)
-        box_.add(v);
+BoundingBox boxOf(const SurfaceMesh &mesh)
+{
+    BoundingBox box;
+    for (const Vec3d &v : mesh.vertices)
+        box.add(v);
+    return box;
 }
 
+bool overlap(const BoundingBox &a, const BoundingBox &b)
+{
+    return (a.lower.array() <= b.upper.array()).all() && (b.lower.array() <= a.upper.array()).all();
+}
+
+/** Solids whose boxes do not touch cannot overlap, and one surface made of them answers distance
+ *  and inside queries exactly: merge them, so a body of many parts costs few queries. */
+std::vector<MeshSolid> mergeSeparateSolids(std::vector<MeshSolid> solids)
+{
+    std::vector<MeshSolid> groups;
+    std::vector<std::vector<BoundingBox>> member_boxes;
+    for (auto &solid : solids)
+    {
+        const BoundingBox box = boxOf(solid.mesh);
+        std::size_t g = 0;
+        for (; g < groups.size(); ++g)
+            if (std::none_of(member_boxes[g].begin(), member_boxes[g].end(),
+                             [&](const BoundingBox &other) { return overlap(box, other); }))
+                break;
+        if (g == groups.size())
+        {
+            groups.push_back(std::move(solid));
+            member_boxes.push_back({box});
+            continue;
+        }
+        SurfaceMesh &into = groups[g].mesh;
+        const int offset = static_cast<int>(into.vertices.size());
+        into.vertices.insert(into.vertices.end(), solid.mesh.vertices.begin(), solid.mesh.vertices.end());
+        for (auto tri : solid.mesh.triangles)
+            into.triangles.push_back({tri[0] + offset, tri[1] + offset, tri[2] + offset});
+        groups[g].closed = groups[g].closed && solid.closed;
+        member_boxes[g].push_back(box);
+    }
+    return groups;
+}
+} // namespace
+
+/** One outer shell and its cavities, with its own inside test: the ray winding number when it is
+ *  closed, the generalized winding number from its own tree when holes leave it open. */
+struct TriangleMeshShape::Solid
+{
+    explicit Solid(MeshSolid solid) : mesh(std::move(solid.mesh)), closed(solid.closed), rays(mesh)
+    {
+        for (const Vec3d &v : mesh.vertices)
+            box.add(v);
+        if (!closed)
+            winding_tree = std::make_unique<TriangleTree>(mesh);
+    }
+    bool contains(const Vec3d &p) const
+    {
+        if (!box.contains(p))
+            return false;
+        return closed ? rays.contains(p) : winding_tree->windingNumber(p) > 0.5;
+    }
+
+    SurfaceMesh mesh;
+    bool closed;
+    BoundingBox box;
+    VerticalRayContainment rays;
+    std::unique_ptr<TriangleTree> winding_tree;
+};
+
+TriangleMeshShape::TriangleMeshShape(const std::string &name, const SurfaceMesh &mesh) : Shape(name)
+{
+    for (auto &solid : mergeSeparateSolids(repairSurfaceMesh(validated(name, mesh), report_)))
+        solids_.push_back(std::make_unique<Solid>(std::move(solid)));
+    for (const auto &solid : solids_)
+        box_.add(solid->box);
+
+    // The surface of the union: where solids overlap, a triangle inside another solid is not part
+    // of it and must not attract distance queries.
+    for (std::size_t s = 0; s < solids_.size(); ++s)
+    {
+        const SurfaceMesh &part = solids_[s]->mesh;
+        const int offset = static_cast<int>(surface_.vertices.size());
+        surface_.vertices.insert(surface_.vertices.end(), part.vertices.begin(), part.vertices.end());
+        for (const auto &tri : part.triangles)
+        {
+            bool hidden = false;
+            for (std::size_t o = 0; o < solids_.size() && !hidden; ++o)
+                hidden = o != s && solids_[o]->contains(part.vertices[tri[0]]) &&
+                         solids_[o]->contains(part.vertices[tri[1]]) && solids_[o]->contains(part.vertices[tri[2]]);
+            if (!hidden)
+                surface_.triangles.push_back({tri[0] + offset, tri[1] + offset, tri[2] + offset});
+        }
+    }
+    distance_tree_ = std::make_unique<TriangleTree>(surface_);
+}
+
+TriangleMeshShape::~TriangleMeshShape() = default;
 
 std::shared_ptr<TriangleMeshShape> TriangleMeshShape::fromFile(const std::string &path,
                                                                   const Vec3d &translation, Real scale)
@@ -59,7 +153,7 @@ std::shared_ptr<TriangleMeshShape> TriangleMeshShape::fromFile(const std::string
     SurfaceMesh mesh = readSurfaceMesh(path);
     for (Vec3d &v : mesh.vertices)
         v = scale * v + translation;
-    return std::make_shared<TriangleMeshShape>(path, std::move(mesh));
+    return std::make_shared<TriangleMeshShape>(path, mesh);
 }
 
 std::shared_ptr<TriangleMeshShape> TriangleMeshShape::sphere(const Vec3d &center, Real radius, int resolution)
@@ -91,7 +185,13 @@ std::shared_ptr<TriangleMeshShape> TriangleMeshShape::cylinder(const Vec3d &cent
                         SimTK::PolygonalMesh::createCylinderMesh(unit_axis, radius, half_length, resolution), center));
 }
 
-bool TriangleMeshShape::contains(const Vecd &point) const { return containment_.contains(point); }
+bool TriangleMeshShape::contains(const Vecd &point) const
+{
+    for (const auto &solid : solids_)
+        if (solid->contains(point))
+            return true;
+    return false;
+}
 
 Real TriangleMeshShape::signedDistance(const Vecd &point) const
 {
@@ -100,15 +200,29 @@ Real TriangleMeshShape::signedDistance(const Vecd &point) const
 
 Real TriangleMeshShape::signedDistanceWithin(const Vecd &point, Real max_distance) const
 {
-    const Real distance = distance_tree_.distanceWithin(point, max_distance);
-    return containment_.contains(point) ? -distance : distance;
+    const Real distance = distance_tree_->distanceWithin(point, max_distance);
+    return contains(point) ? -distance : distance;
+}
+
+std::size_t TriangleMeshShape::numberOfTriangles() const
+{
+    std::size_t count = 0;
+    for (const auto &solid : solids_)
+        count += solid->mesh.triangles.size();
+    return count;
 }
 
 Real TriangleMeshShape::enclosedVolume() const
 {
     Real six_volume = 0.0;
-    for (const auto &tri : mesh_.triangles)
-        six_volume += mesh_.vertices[tri[0]].dot(mesh_.vertices[tri[1]].cross(mesh_.vertices[tri[2]]));
+    for (const auto &solid : solids_)
+    {
+        const SurfaceMesh &mesh = solid->mesh;
+        const Vec3d origin = mesh.vertices.front();
+        for (const auto &tri : mesh.triangles)
+            six_volume += (mesh.vertices[tri[0]] - origin)
+                              .dot((mesh.vertices[tri[1]] - origin).cross(mesh.vertices[tri[2]] - origin));
+    }
     return six_volume / 6.0;
 }
 } // namespace bodyfit

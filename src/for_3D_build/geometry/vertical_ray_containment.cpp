@@ -77,19 +77,32 @@ VerticalRayContainment::VerticalRayContainment(const SurfaceMesh &mesh)
     }
 }
 
+namespace
+{
+/** Which side of the edge u -> v the point is on, computed from the lexicographically smaller end
+ *  so that the two triangles sharing an edge get exactly opposite values, never two rounded ones. */
+double sideOfEdge(double ux, double uy, double vx, double vy, double px, double py)
+{
+    const bool u_first = ux < vx || (ux == vx && uy < vy);
+    if (!u_first)
+        return -((ux - vx) * (py - vy) - (uy - vy) * (px - vx));
+    return (vx - ux) * (py - uy) - (vy - uy) * (px - ux);
+}
+} // namespace
+
 bool VerticalRayContainment::footprintContains(const ProjectedTriangle &t, double px, double py) const
 {
     for (int k = 0; k < 3; ++k)
     {
         const int m = (k + 1) % 3;
-        const double ex = t.x[m] - t.x[k], ey = t.y[m] - t.y[k];
-        const double side = ex * (py - t.y[k]) - ey * (px - t.x[k]);
+        const double side = sideOfEdge(t.x[k], t.y[k], t.x[m], t.y[m], px, py);
         if (side < 0.0)
             return false;
         if (side == 0.0)
         {
             // On the edge: only "left" edges (going down) and "top" edges (going left) own it,
             // so two triangles sharing the edge count the point once between them.
+            const double ex = t.x[m] - t.x[k], ey = t.y[m] - t.y[k];
             const bool owns = ey < 0.0 || (ey == 0.0 && ex < 0.0);
             if (!owns)
                 return false;

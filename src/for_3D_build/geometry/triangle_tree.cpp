@@ -1,4 +1,4 @@
-#include "triangle_distance_tree.h"
+#include "triangle_tree.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +9,18 @@ namespace bodyfit
 namespace
 {
 constexpr int triangles_per_leaf = 4;
+// A cluster farther than this many radii from the point counts as a dipole.
+constexpr Real far_field_ratio = 2.0;
+
+/** Solid angle of triangle (a, b, c) seen from the origin, signed by the triangle's orientation
+ *  (Van Oosterom and Strackee). */
+Real solidAngle(const Vec3d &a, const Vec3d &b, const Vec3d &c)
+{
+    const Real la = a.norm(), lb = b.norm(), lc = c.norm();
+    const Real numerator = a.dot(b.cross(c));
+    const Real denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+    return 2.0 * std::atan2(numerator, denominator);
+}
 }
 
 Vec3d closestPointOnTriangle(const Vec3d &p, const Vec3d &a, const Vec3d &b, const Vec3d &c)
@@ -43,7 +55,7 @@ Vec3d closestPointOnTriangle(const Vec3d &p, const Vec3d &a, const Vec3d &b, con
     return a + (vb / denominator) * ab + (vc / denominator) * ac;
 }
 
-TriangleDistanceTree::TriangleDistanceTree(const SurfaceMesh &mesh) : mesh_(mesh)
+TriangleTree::TriangleTree(const SurfaceMesh &mesh) : mesh_(mesh)
 {
     const int n = static_cast<int>(mesh.triangles.size());
     triangle_order_.resize(n);
@@ -59,7 +71,7 @@ TriangleDistanceTree::TriangleDistanceTree(const SurfaceMesh &mesh) : mesh_(mesh
         build(0, n, centroids);
 }
 
-int TriangleDistanceTree::build(int begin, int end, std::vector<Vec3d> &centroids)
+int TriangleTree::build(int begin, int end, std::vector<Vec3d> &centroids)
 {
     const int index = static_cast<int>(nodes_.size());
     nodes_.push_back(Node());
@@ -78,6 +90,20 @@ int TriangleDistanceTree::build(int begin, int end, std::vector<Vec3d> &centroid
     }
     nodes_[index].lower = lower;
     nodes_[index].upper = upper;
+    Vec3d area_normal = Vec3d::Zero(), weighted_centroid = Vec3d::Zero();
+    Real area = 0.0;
+    for (int k = begin; k < end; ++k)
+    {
+        const auto &tri = mesh_.triangles[triangle_order_[k]];
+        const Vec3d twice_area_normal =
+            (mesh_.vertices[tri[1]] - mesh_.vertices[tri[0]]).cross(mesh_.vertices[tri[2]] - mesh_.vertices[tri[0]]);
+        area_normal += 0.5 * twice_area_normal;
+        area += 0.5 * twice_area_normal.norm();
+        weighted_centroid += 0.5 * twice_area_normal.norm() * centroids[triangle_order_[k]];
+    }
+    nodes_[index].area_normal = area_normal;
+    nodes_[index].centroid = area > 0.0 ? Vec3d(weighted_centroid / area) : Vec3d(0.5 * (lower + upper));
+    nodes_[index].radius = (nodes_[index].centroid - lower).cwiseAbs().cwiseMax((nodes_[index].centroid - upper).cwiseAbs()).norm();
     if (end - begin <= triangles_per_leaf)
     {
         nodes_[index].first = begin;
@@ -97,13 +123,38 @@ int TriangleDistanceTree::build(int begin, int end, std::vector<Vec3d> &centroid
     return index;
 }
 
-Real TriangleDistanceTree::squaredDistanceToBox(const Vec3d &p, const Node &node)
+Real TriangleTree::windingNumber(const Vec3d &p) const
+{
+    return nodes_.empty() ? 0.0 : windingNumber(p, 0) / (4.0 * M_PI);
+}
+
+Real TriangleTree::windingNumber(const Vec3d &p, int index) const
+{
+    const Node &node = nodes_[index];
+    const Vec3d to_cluster = node.centroid - p;
+    const Real distance = to_cluster.norm();
+    if (distance > far_field_ratio * node.radius)
+        return node.area_normal.dot(to_cluster) / (distance * distance * distance);
+    if (node.count > 0)
+    {
+        Real angle = 0.0;
+        for (int k = node.first; k < node.first + node.count; ++k)
+        {
+            const auto &tri = mesh_.triangles[triangle_order_[k]];
+            angle += solidAngle(mesh_.vertices[tri[0]] - p, mesh_.vertices[tri[1]] - p, mesh_.vertices[tri[2]] - p);
+        }
+        return angle;
+    }
+    return windingNumber(p, node.left) + windingNumber(p, node.right);
+}
+
+Real TriangleTree::squaredDistanceToBox(const Vec3d &p, const Node &node)
 {
     const Vec3d gap = (node.lower - p).cwiseMax(p - node.upper).cwiseMax(Vec3d::Zero());
     return gap.squaredNorm();
 }
 
-Real TriangleDistanceTree::distanceWithin(const Vec3d &p, Real max_distance) const
+Real TriangleTree::distanceWithin(const Vec3d &p, Real max_distance) const
 {
     if (nodes_.empty())
         return max_distance;
