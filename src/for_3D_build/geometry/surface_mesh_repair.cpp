@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <map>
 #include <numeric>
 #include <queue>
 
@@ -44,16 +43,18 @@ Real signedVolume(const SurfaceMesh &mesh, const std::vector<int> &triangles)
 SurfaceMesh subMesh(const SurfaceMesh &mesh, const std::vector<int> &triangles)
 {
     SurfaceMesh part;
-    std::map<int, int> renumber;
+    std::vector<int> renumber(mesh.vertices.size(), -1);
     for (int t : triangles)
     {
         Triangle tri = mesh.triangles[t];
         for (int &v : tri)
         {
-            auto [it, inserted] = renumber.emplace(v, static_cast<int>(part.vertices.size()));
-            if (inserted)
+            if (renumber[v] < 0)
+            {
+                renumber[v] = static_cast<int>(part.vertices.size());
                 part.vertices.push_back(mesh.vertices[v]);
-            v = it->second;
+            }
+            v = renumber[v];
         }
         part.triangles.push_back(tri);
     }
@@ -84,7 +85,7 @@ std::vector<MeshSolid> repairSurfaceMesh(const SurfaceMesh &input, MeshRepairRep
     mesh.vertices = input.vertices;
 
     // Degenerate triangles: repeated corners or an area negligible against their edges.
-    std::map<Triangle, int> seen; // sorted corners -> first triangle
+    std::vector<std::pair<Triangle, int>> corners; // sorted corners, triangle: duplicates sort together
     for (const Triangle &tri : input.triangles)
     {
         const Vec3d &a = input.vertices[tri[0]], &b = input.vertices[tri[1]], &c = input.vertices[tri[2]];
@@ -96,25 +97,45 @@ std::vector<MeshSolid> repairSurfaceMesh(const SurfaceMesh &input, MeshRepairRep
         }
         Triangle key = tri;
         std::sort(key.begin(), key.end());
-        if (!seen.emplace(key, static_cast<int>(mesh.triangles.size())).second)
-        {
-            ++report.duplicate_triangles;
-            continue;
-        }
+        corners.emplace_back(key, static_cast<int>(corners.size()));
         mesh.triangles.push_back(tri);
     }
+    std::sort(corners.begin(), corners.end());
+    std::vector<char> duplicate(mesh.triangles.size(), 0);
+    for (std::size_t k = 1; k < corners.size(); ++k)
+        if (corners[k].first == corners[k - 1].first)
+            duplicate[corners[k].second] = 1; // keeps the first read of each
+    std::size_t kept = 0;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        if (!duplicate[t])
+            mesh.triangles[kept++] = mesh.triangles[t];
+    report.duplicate_triangles = mesh.triangles.size() - kept;
+    mesh.triangles.resize(kept);
     const std::vector<Triangle> as_read = mesh.triangles;
 
-    // Edges and the triangles on them.
+    // Edges and the triangles on them, by sorting (key, triangle) pairs: edge e of triangle t is
+    // triangle_edges[t][k], and its triangles are edge_triangles[edge_start[e] .. edge_start[e+1]).
     const int n = static_cast<int>(mesh.triangles.size());
-    std::map<std::uint64_t, std::vector<int>> edge_triangles;
+    std::vector<std::pair<std::uint64_t, int>> keyed(3 * static_cast<std::size_t>(n));
     for (int t = 0; t < n; ++t)
         for (int k = 0; k < 3; ++k)
-            edge_triangles[edgeKey(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3])].push_back(t);
-    for (const auto &[key, triangles] : edge_triangles)
+            keyed[3 * t + k] = {edgeKey(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]), 3 * t + k};
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::array<int, 3>> triangle_edges(n);
+    std::vector<int> edge_start, edge_triangles(keyed.size());
+    for (std::size_t k = 0; k < keyed.size(); ++k)
     {
-        report.open_edges += triangles.size() == 1;
-        report.non_manifold_edges += triangles.size() > 2;
+        if (k == 0 || keyed[k].first != keyed[k - 1].first)
+            edge_start.push_back(static_cast<int>(k));
+        triangle_edges[keyed[k].second / 3][keyed[k].second % 3] = static_cast<int>(edge_start.size()) - 1;
+        edge_triangles[k] = keyed[k].second / 3;
+    }
+    edge_start.push_back(static_cast<int>(keyed.size()));
+    auto trianglesOnEdge = [&](int e) { return edge_start[e + 1] - edge_start[e]; };
+    for (std::size_t e = 0; e + 1 < edge_start.size(); ++e)
+    {
+        report.open_edges += trianglesOnEdge(static_cast<int>(e)) == 1;
+        report.non_manifold_edges += trianglesOnEdge(static_cast<int>(e)) > 2;
     }
 
     // Shells: triangles connected across manifold edges, oriented like the first of them.
@@ -137,15 +158,17 @@ std::vector<MeshSolid> repairSurfaceMesh(const SurfaceMesh &input, MeshRepairRep
             for (int k = 0; k < 3; ++k)
             {
                 const int a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
-                const auto &neighbours = edge_triangles[edgeKey(a, b)];
-                if (neighbours.size() != 2)
+                const int e = triangle_edges[t][k];
+                if (trianglesOnEdge(e) != 2)
                     continue; // across an open or non-manifold edge orientation is not defined
-                const int u = neighbours[0] == t ? neighbours[1] : neighbours[0];
+                const int first = edge_triangles[edge_start[e]], second = edge_triangles[edge_start[e] + 1];
+                const int u = first == t ? second : first;
                 if (shell_of[u] >= 0)
                     continue;
                 if (runsForward(mesh.triangles[u], a, b)) // neighbours must run an edge both ways
                 {
                     std::swap(mesh.triangles[u][1], mesh.triangles[u][2]);
+                    std::swap(triangle_edges[u][0], triangle_edges[u][2]); // edge k runs from corner k
                 }
                 shell_of[u] = shell;
                 queue.push(u);
@@ -170,7 +193,7 @@ std::vector<MeshSolid> repairSurfaceMesh(const SurfaceMesh &input, MeshRepairRep
     for (std::size_t s = 0; s < shell_count; ++s)
         for (int t : shells[s])
             for (int k = 0; k < 3; ++k)
-                if (edge_triangles[edgeKey(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3])].size() != 2)
+                if (trianglesOnEdge(triangle_edges[t][k]) != 2)
                     closed[s] = 0;
     if (shell_count > 1 && shell_count <= 256)
     {
