@@ -1,6 +1,7 @@
 #include "composite_shape.h"
 #include "icosphere.h"
 #include "level_set_shape.h"
+#include "thin_feature_detection.h"
 #include "triangle_mesh_shape.h"
 #include "bodyfit_error.h"
 #include "triangle_tree.h"
@@ -192,4 +193,39 @@ TEST(SurfaceMeshFile, ReadsObjThroughSimbodyAndRejectsUnknownFormats)
     EXPECT_NEAR(cube->signedDistance(Vecd(2.0, 1.0, 1.0)), -1.0, 1e-12);
     EXPECT_THROW(TriangleMeshShape::fromFile(std::string(BODYFIT_TEST_DATA_DIR) + "/mesh.step"), InputError);
     EXPECT_THROW(TriangleMeshShape::fromFile(std::string(BODYFIT_TEST_DATA_DIR) + "/missing.obj"), InputError);
+}
+
+TEST(ThinFeatures, WallsThinnerThanDxAreFoundWhereTheyAre)
+{
+    // A plate 0.3 thick beside a block 2 thick: only the plate is thinner than dx = 0.5.
+    auto plate = std::make_shared<TriangleMeshShape>("plate and block", [] {
+        SurfaceMesh mesh = TriangleMeshShape::brick(Vec3d(0.0, 0.0, 0.0), Vec3d(2.0, 2.0, 0.15), 2)->surface();
+        const SurfaceMesh block = TriangleMeshShape::brick(Vec3d(10.0, 0.0, 0.0), Vec3d(1.0, 1.0, 1.0), 2)->surface();
+        const int offset = static_cast<int>(mesh.vertices.size());
+        mesh.vertices.insert(mesh.vertices.end(), block.vertices.begin(), block.vertices.end());
+        for (auto tri : block.triangles)
+            mesh.triangles.push_back({tri[0] + offset, tri[1] + offset, tri[2] + offset});
+        return mesh;
+    }());
+    const auto regions = findThinRegions(*plate, 0.5, 2.0);
+    ASSERT_FALSE(regions.empty());
+    for (const auto &region : regions)
+    {
+        EXPECT_NEAR(region.min_thickness, 0.3, 1e-9);
+        EXPECT_LT(region.box.upper.x(), 2.0 + 1e-9); // all on the plate, none on the block
+    }
+    EXPECT_NE(thinRegionWarning(regions, 0.5).find("thinner than dx = 0.5"), std::string::npos);
+    EXPECT_TRUE(findThinRegions(*plate, 0.25, 2.0).empty());
+    EXPECT_EQ(thinRegionWarning({}, 0.5), "");
+}
+
+TEST(TriangleTree, RayHitsTheFirstTriangleAlongIt)
+{
+    auto brick = TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(1.0, 2.0, 3.0), 1);
+    const TriangleTree &tree = brick->surfaceTree();
+    EXPECT_NEAR(tree.rayHitDistance(Vec3d(0.2, 0.1, 0.0), Vec3d(0, 0, 1), 10.0), 3.0, 1e-12);
+    EXPECT_NEAR(tree.rayHitDistance(Vec3d(0.2, 0.1, 0.0), Vec3d(-1, 0, 0), 10.0), 1.2, 1e-12);
+    EXPECT_NEAR(tree.rayHitDistance(Vec3d(5.0, 0.1, 0.0), Vec3d(-1, 0, 0), 10.0), 4.0, 1e-12);
+    EXPECT_EQ(tree.rayHitDistance(Vec3d(5.0, 0.1, 0.0), Vec3d(1, 0, 0), 10.0), 10.0);
+    EXPECT_EQ(tree.rayHitDistance(Vec3d(0.2, 0.1, 0.0), Vec3d(0, 0, 1), 2.0), 2.0);
 }

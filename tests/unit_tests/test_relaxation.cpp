@@ -139,3 +139,30 @@ TEST(Relaxation, SortingByCellKeepsTheConfiguration)
     std::sort(sorted_after.begin(), sorted_after.end(), less);
     EXPECT_TRUE(before == sorted_after);
 }
+
+TEST(Relaxation, SurfaceBoundingKeepsParticlesInsideAPlateThinnerThanDx)
+{
+    const Real dx = 1.0, half_thickness = 0.3; // a plate 0.6 dx thick
+    SPHSystem system(BoundingBox(Vecd::Constant(-6.0), Vecd::Constant(6.0)), dx);
+    auto plate = TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(4.0, 4.0, half_thickness), 4);
+    SPHBody body(system, "plate", std::make_shared<LevelSetShape>(plate, dx, 4)); // level set at dx/4
+    BaseParticles &particles = body.particles();
+    particles.resize(4);
+    particles.positions()[0] = Vecd(0.1, 0.2, 0.25);   // near the top face
+    particles.positions()[1] = Vecd(-1.0, 0.5, -0.28); // near the bottom face
+    particles.positions()[2] = Vecd(1.0, 1.0, 0.4);    // just outside, above
+    particles.positions()[3] = Vecd(0.5, -1.0, -0.5);  // outside, below
+    SimpleDynamics<SurfaceBounding> bounding(body);
+    for (int sweep = 0; sweep < 5; ++sweep)
+        bounding.exec();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const Vecd &p = particles.positions()[i];
+        EXPECT_LT(std::abs(p.z()), half_thickness) << "particle " << i << " left the plate: " << p.transpose();
+        EXPECT_TRUE(plate->contains(p)) << i;
+    }
+    // None is pulled to phi = -dx/2 of the far face (z = -0.2 or 0.2): they stay on their side
+    // or settle in the middle.
+    EXPECT_GT(particles.positions()[0].z(), -0.1);
+    EXPECT_LT(particles.positions()[1].z(), 0.1);
+}

@@ -42,6 +42,9 @@ class TriangleMeshShape : public Shape
     Real signedDistanceWithin(const Vecd &point, Real max_distance) const override;
     BoundingBox boundingBox() const override { return box_; }
 
+    /** The triangles on the surface of the union of the solids, and their tree. */
+    const SurfaceMesh &surface() const { return surface_; }
+    const TriangleTree &surfaceTree() const { return *distance_tree_; }
     /** What the repair found and did. */
     const MeshRepairReport &repairReport() const { return report_; }
     std::size_t numberOfTriangles() const;

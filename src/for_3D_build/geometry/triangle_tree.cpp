@@ -148,6 +148,78 @@ Real TriangleTree::windingNumber(const Vec3d &p, int index) const
     return windingNumber(p, node.left) + windingNumber(p, node.right);
 }
 
+bool TriangleTree::rayMeetsBox(const Vec3d &origin, const Vec3d &inverse_direction, Real max_distance,
+                               const Node &node)
+{
+    Real enter = 0.0, leave = max_distance;
+    for (int d = 0; d < 3; ++d)
+    {
+        if (std::isinf(inverse_direction[d])) // parallel to this slab: inside it or never
+        {
+            if (origin[d] < node.lower[d] || origin[d] > node.upper[d])
+                return false;
+            continue;
+        }
+        Real t0 = (node.lower[d] - origin[d]) * inverse_direction[d];
+        Real t1 = (node.upper[d] - origin[d]) * inverse_direction[d];
+        if (t0 > t1)
+            std::swap(t0, t1);
+        enter = std::max(enter, t0);
+        leave = std::min(leave, t1);
+        if (enter > leave)
+            return false;
+    }
+    return true;
+}
+
+Real TriangleTree::rayHitDistance(const Vec3d &origin, const Vec3d &direction, Real max_distance, int skip) const
+{
+    if (nodes_.empty())
+        return max_distance;
+    const Vec3d inverse_direction = direction.cwiseInverse();
+    Real best = max_distance;
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0)
+    {
+        const Node &node = nodes_[stack[--top]];
+        if (!rayMeetsBox(origin, inverse_direction, best, node))
+            continue;
+        if (node.count == 0)
+        {
+            stack[top++] = node.left;
+            stack[top++] = node.right;
+            continue;
+        }
+        for (int k = node.first; k < node.first + node.count; ++k)
+        {
+            if (triangle_order_[k] == skip)
+                continue;
+            // Moller-Trumbore: solve origin + t d = a + u (b - a) + v (c - a).
+            const auto &tri = mesh_.triangles[triangle_order_[k]];
+            const Vec3d &a = mesh_.vertices[tri[0]];
+            const Vec3d e1 = mesh_.vertices[tri[1]] - a, e2 = mesh_.vertices[tri[2]] - a;
+            const Vec3d p = direction.cross(e2);
+            const Real determinant = e1.dot(p);
+            if (std::abs(determinant) < 1e-300)
+                continue;
+            const Vec3d s = origin - a;
+            const Real u = s.dot(p) / determinant;
+            if (u < 0.0 || u > 1.0)
+                continue;
+            const Vec3d q = s.cross(e1);
+            const Real v = direction.dot(q) / determinant;
+            if (v < 0.0 || u + v > 1.0)
+                continue;
+            const Real t = e2.dot(q) / determinant;
+            if (t > 0.0 && t < best)
+                best = t;
+        }
+    }
+    return best;
+}
+
 Real TriangleTree::squaredDistanceToBox(const Vec3d &p, const Node &node)
 {
     const Vec3d gap = (node.lower - p).cwiseMax(p - node.upper).cwiseMax(Vec3d::Zero());

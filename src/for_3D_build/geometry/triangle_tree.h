@@ -5,7 +5,8 @@
 // - the generalized winding number (solid angle / 4 pi): exact for near triangles, a dipole
 //   (area-weighted normal at the centroid) for far clusters, so it stays right, about 1 inside,
 //   on surfaces with holes and gaps where a ray count would not.
-// Both take triangles one by one, so open or broken meshes work as well as closed ones.
+// - the first triangle hit along a ray, for measuring wall thickness.
+// All take triangles one by one, so open or broken meshes work as well as closed ones.
 #pragma once
 
 #include "base_data_type.h"
@@ -27,6 +28,9 @@ class TriangleTree
     Real distanceWithin(const Vec3d &p, Real max_distance) const;
     /** Generalized winding number at p: 1 inside an outward closed surface, 0 outside. */
     Real windingNumber(const Vec3d &p) const;
+    /** Distance along the ray origin + t direction (direction of unit length) to the first
+     *  triangle it crosses other than `skip`, or max_distance if none is crossed before. */
+    Real rayHitDistance(const Vec3d &origin, const Vec3d &direction, Real max_distance, int skip = -1) const;
 
   private:
     struct Node
@@ -41,6 +45,7 @@ class TriangleTree
     Real windingNumber(const Vec3d &p, int node) const;
     int build(int begin, int end, std::vector<Vec3d> &centroids);
     static Real squaredDistanceToBox(const Vec3d &p, const Node &node);
+    static bool rayMeetsBox(const Vec3d &origin, const Vec3d &inverse_direction, Real max_distance, const Node &node);
 
     const SurfaceMesh &mesh_;
     std::vector<int> triangle_order_;

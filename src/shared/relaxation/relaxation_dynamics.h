@@ -85,7 +85,8 @@ class PositionUpdate : public LocalDynamics
     const ParticleVariable<Vecd> &acceleration_;
 };
 
-/** Puts every particle that strays beyond phi = -dx/2 back onto that surface along the normal. */
+/** Puts every particle that strays beyond phi = -dx/2 back onto that surface along the normal
+ *  (Eq. 9), without pulling it across a part thinner than dx. */
 class SurfaceBounding : public LocalDynamics
 {
   public:
@@ -98,8 +99,24 @@ class SurfaceBounding : public LocalDynamics
         Real phi;
         Vecd normal;
         level_set_.probe(positions_[i], phi, normal);
-        if (phi >= -half_dx_)
-            positions_[i] -= (phi + half_dx_) * normal;
+        if (phi < -half_dx_)
+            return;
+        // In a part thinner than dx there is no phi = -dx/2: the full step would cross the middle
+        // of the part, where the nearest surface and so the normal turn round, towards its other
+        // side. Take the longest of step, step/2, step/4 that goes deeper without crossing.
+        Real step = phi + half_dx_;
+        for (int attempt = 0; attempt < 3; ++attempt, step *= 0.5)
+        {
+            const Vecd target = positions_[i] - step * normal;
+            Real target_phi;
+            Vecd target_normal;
+            level_set_.probe(target, target_phi, target_normal);
+            if (target_phi < phi && target_normal.dot(normal) > 0.0)
+            {
+                positions_[i] = target;
+                return;
+            }
+        }
     }
 
   private:
