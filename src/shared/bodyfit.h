@@ -23,3 +23,4 @@
 
 #include "body_output.h"
 #include "particle_output.h"
+#include "slice_picture.h"

@@ -2,10 +2,12 @@
 #include "lattice_generator.h"
 #include "relaxation_diagnostics.h"
 #include "relaxation_step.h"
+#include "slice_picture.h"
 #include "triangle_mesh_shape.h"
 
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <fstream>
 
 using namespace bodyfit;
 
@@ -165,4 +167,30 @@ TEST(Relaxation, SurfaceBoundingKeepsParticlesInsideAPlateThinnerThanDx)
     // or settle in the middle.
     EXPECT_GT(particles.positions()[0].z(), -0.1);
     EXPECT_LT(particles.positions()[1].z(), 0.1);
+}
+
+TEST(SlicePicture, ShowsTheSlabParticlesAndTheSurfaceContour)
+{
+    const Real dx = 1.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    auto mesh = std::make_shared<TriangleMeshShape>("sphere", makeIcosphere(6.0, 3));
+    SPHBody body(system, "sphere", std::make_shared<LevelSetShape>(mesh, dx));
+    generateLatticeParticles(body);
+    std::size_t in_slab = 0;
+    for (const Vecd &p : body.particles().positions())
+        in_slab += std::abs(p.z() - 0.5) <= 0.5 * dx;
+    const std::string path = std::string(BODYFIT_TEST_DATA_DIR) + "/slice.svg";
+    writeSliceSvg(path, body, mesh->surface(), SlicePlane{2, 0.5, 0.5});
+    std::ifstream file(path);
+    const std::string svg((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    auto count = [&](const std::string &what) {
+        std::size_t n = 0;
+        for (std::size_t at = svg.find(what); at != std::string::npos; at = svg.find(what, at + 1))
+            ++n;
+        return n;
+    };
+    EXPECT_GT(in_slab, 50u);
+    EXPECT_EQ(count("<circle"), in_slab);
+    EXPECT_GT(count("<line"), 20u); // the cut through the sphere mesh
+    EXPECT_NE(svg.find("</svg>"), std::string::npos);
 }

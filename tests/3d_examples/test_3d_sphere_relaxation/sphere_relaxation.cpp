@@ -63,6 +63,7 @@ try
     const DiagnosticsHistory history = relaxToEquilibrium(relaxation, inner, run, std::cout);
     const double relaxation_seconds = timer.lap();
     writeRelaxationOutput(body, history, "sphere");
+    writeSliceSvg(system.outputPath("sphere_slice.svg"), body, sphere_mesh->surface(), SlicePlane{2, 0.0, 0.5});
 
     // Summary, and the particles checked against the sphere itself, not the level set.
     const RelaxationDiagnostics &start = history.rows().front(), &end = history.rows().back();
