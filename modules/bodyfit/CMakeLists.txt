@@ -1,0 +1,25 @@
+# The bodyfit command-line tool: `bodyfit generate MESH --dx DX ...` (see README.md here).
+# The tool's code is a small library so that its unit tests can link it without main().
+add_library(bodyfit_cli_core STATIC cli_options.cpp generate.cpp json_writer.cpp progress.cpp)
+target_include_directories(bodyfit_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bodyfit_cli_core PUBLIC bodyfit)
+target_compile_definitions(bodyfit_cli_core PRIVATE BODYFIT_VERSION="${PROJECT_VERSION}")
+target_compile_options(bodyfit_cli_core PRIVATE -Wall -Wextra)
+
+add_executable(bodyfit_cli main.cpp)
+target_link_libraries(bodyfit_cli PRIVATE bodyfit_cli_core)
+target_compile_options(bodyfit_cli PRIVATE -Wall -Wextra)
+set_target_properties(bodyfit_cli PROPERTIES OUTPUT_NAME bodyfit)
+
+if(BODYFIT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  add_executable(bodyfit_cli_unit_tests tests/test_cli.cpp)
+  target_link_libraries(bodyfit_cli_unit_tests PRIVATE bodyfit_cli_core GTest::gtest GTest::gtest_main)
+  add_test(NAME bodyfit_cli_unit_tests COMMAND bodyfit_cli_unit_tests)
+
+  # The built program on the sphere asset: outputs, summary.json, --dry-run, bad input.
+  add_test(NAME bodyfit_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_cli.sh $<TARGET_FILE:bodyfit_cli>
+                   ${CMAKE_SOURCE_DIR}/assets/sphere_R40.stl ${CMAKE_CURRENT_BINARY_DIR}/cli_test)
+  set_tests_properties(bodyfit_cli bodyfit_cli_unit_tests PROPERTIES LABELS "cli" TIMEOUT 120)
+endif()

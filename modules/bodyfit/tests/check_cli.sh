@@ -1,0 +1,182 @@
+#!/usr/bin/env bash
+# The bodyfit command on the sphere asset: a short run and its files, summary.json, --dry-run,
+# --scale/--translate, progress output, and every kind of bad input (exit 2 and a message naming
+# the problem, no crash, no hang, no partial files).
+# Usage: check_cli.sh BODYFIT_PROGRAM SPHERE_STL WORK_DIR
+set -u
+program=$(readlink -f "$1") mesh=$(readlink -f "$2") work=$(readlink -m "$3")
+rm -rf "$work" && mkdir -p "$work"
+failures=0 checks=0
+
+pass() { checks=$((checks + 1)); echo "ok:   $*"; }
+fail() { checks=$((checks + 1)); failures=$((failures + 1)); echo "FAIL: $*"; }
+check() { # check DESCRIPTION COMMAND...: passes when the command succeeds
+    local what=$1
+    shift
+    if "$@"; then pass "$what"; else fail "$what"; fi
+}
+
+# run NAME ARGS...: runs the program in its own empty folder $work/NAME; status in $status,
+# stdout in $work/NAME.out, stderr in $work/NAME.err.
+run() {
+    local name=$1
+    shift
+    mkdir -p "$work/$name"
+    (cd "$work/$name" && timeout 60 "$program" "$@" >"$work/$name.out" 2>"$work/$name.err")
+    status=$?
+}
+
+# A crude but strict-enough JSON check without python: strings removed, only JSON tokens left,
+# brackets balanced, no trailing commas, no NaN/Infinity. python3's parser too when there is one.
+json_ok() {
+    local file=$1 stripped
+    stripped=$(sed -E 's/"([^"\\]|\\.)*"/S/g' "$file" | tr -d ' \n\t\r')
+    stripped=$(sed -E 's/true|false|null/0/g' <<<"$stripped")
+    [[ $stripped == \{*\} ]] || { echo "  not an object"; return 1; }
+    if grep -q '[^][{}:,S0-9eE.+-]' <<<"$stripped"; then echo "  stray characters"; return 1; fi
+    if grep -qE ',[]}]|[[{],|::|,,' <<<"$stripped"; then echo "  misplaced comma or colon"; return 1; fi
+    local open close
+    open=$(tr -cd '{' <<<"$stripped" | wc -c) close=$(tr -cd '}' <<<"$stripped" | wc -c)
+    [ "$open" -eq "$close" ] || { echo "  unbalanced braces"; return 1; }
+    open=$(tr -cd '[' <<<"$stripped" | wc -c) close=$(tr -cd ']' <<<"$stripped" | wc -c)
+    [ "$open" -eq "$close" ] || { echo "  unbalanced brackets"; return 1; }
+    if command -v python3 >/dev/null; then
+        python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$file" || return 1
+    fi
+    return 0
+}
+
+# expect_error WORD ARGS...: exit status 2, "bodyfit: error:" and WORD (case-insensitive) on stderr.
+expect_error() {
+    local word=$1
+    shift
+    run bad "$@"
+    local message
+    message=$(grep "bodyfit: error:" "$work/bad.err" | head -1)
+    if [ $status -eq 2 ] && grep -qiF -- "$word" <<<"$message"; then
+        pass "$* -> 2: ${message:0:150}"
+    else
+        fail "$* -> exit $status, expected 2 and a message with '$word'; stderr:"
+        tail -3 "$work/bad.err"
+    fi
+}
+
+# --- help and version ------------------------------------------------------------------------
+run help --help
+check "--help exits 0 and lists the exit statuses" \
+    bash -c "[ $status -eq 0 ] && grep -q 'Exit status' '$work/help.out' && grep -q 'internal error' '$work/help.out'"
+run generate_help generate --help
+check "generate --help exits 0 and lists the options" \
+    bash -c "[ $status -eq 0 ] && grep -q -- '--refinement' '$work/generate_help.out' && grep -q -- '--dry-run' '$work/generate_help.out'"
+run version --version
+check "--version exits 0 and names the version" \
+    bash -c "[ $status -eq 0 ] && grep -qE '^bodyfit [0-9]+\.[0-9]+' '$work/version.out'"
+
+# --- a short run: dx = 8 in a sphere of radius 40 (about 520 particles), every format ------------
+run full generate "$mesh" --dx 8 --steps 20 --format vtp,csv,reload,ply --out out
+out="$work/full/out"
+check "run exits 0" [ $status -eq 0 ]
+for file in particles.vtp particles.csv particles.reload particles.ply history.csv summary.json; do
+    check "run wrote $file" test -s "$out/$file"
+done
+check "no temporary file is left" bash -c "! ls '$out' | grep -q tmp"
+count=$(sed -nE 's/^  "particles": ([0-9]+),?$/\1/p' "$out/summary.json")
+check "summary.json has the particle count ($count)" bash -c "[ -n '$count' ] && [ '$count' -ge 450 ] && [ '$count' -le 650 ]"
+check "summary.json parses" json_ok "$out/summary.json"
+check "summary.json has the final diagnostics" grep -q '"residual_interior"' "$out/summary.json"
+check "summary.json has the timings" grep -q '"level_set"' "$out/summary.json"
+check "summary.json says 20 steps ran" grep -q '"steps_run": 20,' "$out/summary.json"
+check "particles.csv has a header and one row per particle" \
+    bash -c "[ \$(wc -l <'$out/particles.csv') -eq $((count + 1)) ] && head -1 '$out/particles.csv' | grep -q '^x,y,z,volume'"
+check "particles.reload has its exact size" [ "$(stat -c %s "$out/particles.reload")" -eq $((30 + count * 32)) ]
+check "particles.ply has a PLY header for the particles" \
+    bash -c "head -c 300 '$out/particles.ply' | grep -aq 'element vertex $count' && head -c 40 '$out/particles.ply' | grep -aq 'binary_little_endian 1.0'"
+check "history.csv has rows at step 0 and step 20" \
+    bash -c "grep -q '^0,' '$out/history.csv' && grep -q '^20,' '$out/history.csv'"
+check "the summary on stdout has counts, timings and diagnostics" \
+    bash -c "grep -q 'particles  ' '$work/full.out' && grep -q 'level set \[s\]' '$work/full.out' && grep -q 'D_avg' '$work/full.out' && grep -q 'spacing min' '$work/full.out'"
+check "progress (stderr not a terminal): ten plain lines, no carriage return" \
+    bash -c "[ \$(grep -c 'bodyfit: step' '$work/full.err') -eq 10 ] && grep -q 'step 20/20' '$work/full.err' && ! grep -q $'\r' '$work/full.err'"
+check "the stdout summary's particle count matches summary.json" \
+    bash -c "grep -E '^  particles +$count\$' '$work/full.out' >/dev/null"
+
+# Default formats, --quiet, and the same seed giving the same particles.
+run quiet generate "$mesh" --dx 8 --steps 20 --format vtp,csv,reload,ply --quiet --threads 1
+check "--quiet run exits 0 with nothing on stderr" bash -c "[ $status -eq 0 ] && [ ! -s '$work/quiet.err' ]"
+check "the same seed with another thread count gives the same particles" \
+    cmp -s "$out/particles.reload" "$work/quiet/bodyfit_output/particles.reload"
+run defaults generate "$mesh" --dx 8 --steps 0 --quiet
+check "default formats are vtp, csv and reload" bash -c "[ $status -eq 0 ] && cd '$work/defaults/bodyfit_output' && \
+    [ -s particles.vtp ] && [ -s particles.csv ] && [ -s particles.reload ] && [ ! -e particles.ply ] && [ -s summary.json ]"
+run tolerance generate "$mesh" --dx 8 --tolerance 0.05 --quiet --out t
+check "--tolerance stops the run early" \
+    bash -c "[ $status -eq 0 ] && grep -q '\"converged\": true' '$work/tolerance/t/summary.json'"
+
+# --- dry run ---------------------------------------------------------------------------------
+run dry generate "$mesh" --dx 8 --dry-run
+check "--dry-run exits 0" [ $status -eq 0 ]
+check "--dry-run prints the expected count (volume / dx^3 = 524)" grep -qE 'expected particles +52[0-9]' "$work/dry.out"
+check "--dry-run prints triangles, bounding box, volume and memory" \
+    bash -c "grep -q 'triangles  *81920' '$work/dry.out' && grep -q 'bounding box lower  *-40 -40 -40' '$work/dry.out' && \
+    grep -q 'enclosed volume' '$work/dry.out' && grep -q 'estimated peak memory' '$work/dry.out'"
+check "--dry-run writes no file at all" bash -c "[ -z \"\$(ls -A '$work/dry')\" ]"
+
+# --scale 0.5 --translate 100,0,0: the sphere of radius 20 around (100, 0, 0).
+run moved generate "$mesh" --dx 8 --scale 0.5 --translate 100,0,0 --dry-run
+lower=$(sed -nE 's/^  bounding box lower +//p' "$work/moved.out")
+upper=$(sed -nE 's/^  bounding box upper +//p' "$work/moved.out")
+within() { awk -v a="$1" -v b="$2" 'BEGIN { exit !((a - b) ^ 2 < 1e-12) }'; }
+box_moved() {
+    read -r lx ly lz <<<"$lower"
+    read -r ux uy uz <<<"$upper"
+    within "$lx" 80 && within "$ly" -20 && within "$lz" -20 && within "$ux" 120 && within "$uy" 20 && within "$uz" 20
+}
+check "--scale 0.5 --translate 100,0,0 moves the box to [80,120] x [-20,20]^2 ($lower to $upper)" box_moved
+check "--scale 0.5 divides the expected count by 8 (about 65)" grep -qE 'expected particles +6[0-9] ' "$work/moved.out"
+run moved_separate generate "$mesh" --dx 8 --translate -100,0,0 --dry-run
+check "--translate takes a negative first value as a separate argument" \
+    grep -qE '^  bounding box lower +-140 -40 -40' "$work/moved_separate.out"
+
+# --- bad input -------------------------------------------------------------------------------
+expect_error "subcommand" frobnicate
+expect_error "subcommand"
+expect_error "unrecognised option" generate "$mesh" --dx 8 --bogus
+expect_error "MESH" generate --dx 8
+expect_error "--dx" generate "$mesh"
+expect_error "--dx" generate "$mesh" --dx 0
+expect_error "--dx" generate "$mesh" --dx -8
+expect_error "--dx" generate "$mesh" --dx nan
+expect_error "--dx" generate "$mesh" --dx inf
+expect_error "--dx" generate "$mesh" --dx eight
+expect_error "--scale" generate "$mesh" --dx 8 --scale 0
+expect_error "--scale" generate "$mesh" --dx 8 --scale -1
+expect_error "--steps" generate "$mesh" --dx 8 --steps -1
+expect_error "--steps" generate "$mesh" --dx 8 --steps 1.5
+expect_error "--tolerance" generate "$mesh" --dx 8 --steps 10 --tolerance 0.01
+expect_error "format" generate "$mesh" --dx 8 --format vtp,stl
+expect_error "--translate" generate "$mesh" --dx 8 --translate 1,2
+expect_error "--translate" generate "$mesh" --dx 8 --translate 1,2,three
+expect_error "--threads" generate "$mesh" --dx 8 --threads -2
+expect_error "--refinement" generate "$mesh" --dx 8 --refinement 0
+expect_error "--perturbation" generate "$mesh" --dx 8 --perturbation 5
+expect_error "does not exist" generate "$work/no_such_mesh.stl" --dx 8
+head -c 100000 "$mesh" >"$work/truncated.stl"
+expect_error "truncated" generate "$work/truncated.stl" --dx 8
+head -c 3000 /dev/urandom >"$work/garbage.stl"
+expect_error "garbage.stl" generate "$work/garbage.stl" --dx 8
+: >"$work/empty.stl"
+expect_error "empty.stl" generate "$work/empty.stl" --dx 8
+printf 'solid bad\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid bad\n' \
+    >"$work/nan.stl"
+expect_error "nan" generate "$work/nan.stl" --dx 8
+echo "not a mesh" >"$work/mesh.txt"
+expect_error "mesh.txt" generate "$work/mesh.txt" --dx 8
+expect_error "directory" generate "$work" --dx 8
+expect_error "memory" generate "$mesh" --dx 0.001
+expect_error "memory" generate "$mesh" --dx 0.001 --dry-run
+touch "$work/a_file"
+expect_error "output folder" generate "$mesh" --dx 8 --steps 1 --out "$work/a_file/sub"
+check "bad input left no particle file" bash -c "! find '$work/bad' -name 'particles.*' | grep -q ."
+
+echo "$((checks - failures)) passed, $failures failed"
+[ $failures -eq 0 ]
