@@ -6,6 +6,7 @@
 #include "bodyfit.h"
 #include "memory_estimate.h"
 #include "particle_ply.h"
+#include "thin_feature_detection.h"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -60,60 +61,19 @@ class WritingFiles
 };
 
 // ---------------------------------------------------------------------------------------------
-// What the mesh shape tells about itself. TriangleMeshShape has offered its triangles either as
-// surfaceMesh() or, with mesh repair, only as numberOfTriangles() and repairReport(); these
-// overloads use whichever the library in this build has.
-template <typename S>
-auto triangleCountOf(const S &shape, int) -> decltype(static_cast<std::size_t>(shape.numberOfTriangles()))
-{
-    return static_cast<std::size_t>(shape.numberOfTriangles());
-}
-template <typename S>
-auto triangleCountOf(const S &shape, long) -> decltype(static_cast<std::size_t>(shape.surfaceMesh().triangles.size()))
-{
-    return shape.surfaceMesh().triangles.size();
-}
-
-template <typename S>
-auto exactSurfaceArea(const S &shape, double &area, int) -> decltype(shape.surfaceMesh().triangles.size(), bool())
-{
-    const auto &mesh = shape.surfaceMesh();
-    area = 0.0;
-    for (const auto &t : mesh.triangles)
-        area += 0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
-    return true;
-}
-template <typename S>
-bool exactSurfaceArea(const S &, double &, long)
-{
-    return false;
-}
-
-template <typename S>
-auto repairWarningsOf(const S &shape, int) -> decltype(std::vector<std::string>(shape.repairReport().warnings()))
-{
-    return shape.repairReport().warnings();
-}
-template <typename S>
-std::vector<std::string> repairWarningsOf(const S &, long)
-{
-    return {};
-}
-
 MeshFacts describeMesh(const TriangleMeshShape &shape, const std::string &path)
 {
     MeshFacts facts;
     facts.path = path;
-    facts.triangles = triangleCountOf(shape, 0);
+    facts.triangles = shape.numberOfTriangles();
     facts.box = shape.boundingBox();
     facts.enclosed_volume = shape.enclosedVolume();
-    facts.surface_area_exact = exactSurfaceArea(shape, facts.surface_area, 0);
-    if (!facts.surface_area_exact)
-    {
-        const Vecd size = facts.box.size();
-        facts.surface_area = 2.0 * (size[0] * size[1] + size[1] * size[2] + size[2] * size[0]);
-    }
-    facts.warnings = repairWarningsOf(shape, 0);
+    const SurfaceMesh &surface = shape.surface();
+    facts.surface_area = 0.0;
+    for (const auto &t : surface.triangles)
+        facts.surface_area +=
+            0.5 * (surface.vertices[t[1]] - surface.vertices[t[0]]).cross(surface.vertices[t[2]] - surface.vertices[t[0]]).norm();
+    facts.warnings = shape.repairReport().warnings();
     return facts;
 }
 
@@ -191,7 +151,7 @@ void printDryRun(std::ostream &out, const GenerateOptions &options, const MeshFa
 {
     out << "bodyfit generate --dry-run: the mesh was read; nothing is generated or written\n";
     printMeshFacts(out, mesh);
-    line(out, "surface area", formatG(mesh.surface_area) + (mesh.surface_area_exact ? "" : " (from the bounding box)"));
+    line(out, "surface area", formatG(mesh.surface_area));
     line(out, "dx", formatG(options.dx));
     line(out, "expected particles", formatG(std::round(estimate.expected_particles), 15) +
                                         "  (enclosed volume / dx^3 = " + formatG(estimate.expected_particles) + ")");
@@ -445,6 +405,9 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
     run.threads = threads;
     run.read_seconds = timer.lap();
     run.mesh = describeMesh(*mesh, options.mesh);
+    const std::string thin_parts = thinRegionWarning(findThinRegions(*mesh, dx, 4.0 * dx), dx);
+    if (!thin_parts.empty())
+        run.mesh.warnings.push_back(thin_parts);
     if (run.mesh.box.isEmpty() || !run.mesh.box.lower.allFinite() || !run.mesh.box.upper.allFinite())
         throw InputError("mesh '" + options.mesh + "' has coordinates that are not finite after --scale " +
                          formatG(options.scale) + " and --translate (choose a smaller scale or offset)");

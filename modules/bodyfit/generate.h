@@ -20,7 +20,6 @@ struct MeshFacts
     bodyfit::BoundingBox box;
     double enclosed_volume = 0.0;
     double surface_area = 0.0;      // exact, or from the bounding box when the shape hides its triangles
-    bool surface_area_exact = false;
     std::vector<std::string> warnings; // what the mesh repair found, if the library reports it
 };
 

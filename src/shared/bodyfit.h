@@ -23,4 +23,5 @@
 
 #include "body_output.h"
 #include "particle_output.h"
+#include "particle_ply.h"
 #include "slice_picture.h"
