@@ -165,3 +165,13 @@ TEST(BrokenMeshes, DisjointPartsShareOneQueryStructure)
     EXPECT_FALSE(shape.contains(Vecd(0, 0, 0)));
     EXPECT_NEAR(shape.signedDistance(Vecd(0, 0, 0)), 2.0, 0.02);
 }
+
+TEST(BrokenMeshes, VolumeOfOverlappingSpheresIsTheUnionsVolume)
+{
+    SurfaceMesh mesh = sphereMesh(1.0, Vec3d(-0.5, 0, 0), 5);
+    append(mesh, sphereMesh(1.0, Vec3d(0.5, 0, 0), 5));
+    TriangleMeshShape shape("two spheres", mesh);
+    // Two unit spheres with centres 1 apart: 2 * 4/3 pi - lens (5/12 pi).
+    const Real exact = 8.0 / 3.0 * M_PI - 5.0 / 12.0 * M_PI;
+    EXPECT_NEAR(shape.enclosedVolume() / exact, 1.0, 0.01);
+}

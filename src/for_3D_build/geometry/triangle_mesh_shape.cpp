@@ -214,15 +214,13 @@ std::size_t TriangleMeshShape::numberOfTriangles() const
 
 Real TriangleMeshShape::enclosedVolume() const
 {
+    // The divergence theorem over the surface of the union, relative to one of its points so that
+    // the sum keeps its digits far from the origin.
+    const Vec3d origin = surface_.vertices.front();
     Real six_volume = 0.0;
-    for (const auto &solid : solids_)
-    {
-        const SurfaceMesh &mesh = solid->mesh;
-        const Vec3d origin = mesh.vertices.front();
-        for (const auto &tri : mesh.triangles)
-            six_volume += (mesh.vertices[tri[0]] - origin)
-                              .dot((mesh.vertices[tri[1]] - origin).cross(mesh.vertices[tri[2]] - origin));
-    }
+    for (const auto &tri : surface_.triangles)
+        six_volume += (surface_.vertices[tri[0]] - origin)
+                          .dot((surface_.vertices[tri[1]] - origin).cross(surface_.vertices[tri[2]] - origin));
     return six_volume / 6.0;
 }
 } // namespace bodyfit

@@ -48,7 +48,9 @@ class TriangleMeshShape : public Shape
     /** What the repair found and did. */
     const MeshRepairReport &repairReport() const { return report_; }
     std::size_t numberOfTriangles() const;
-    /** Sum of the solids' volumes by the divergence theorem (overlaps count twice). */
+    /** Volume of the body by the divergence theorem over the surface of the union: exact for
+     *  separate solids and cavities, and where solids overlap to within the triangles that cross
+     *  another solid's surface. */
     Real enclosedVolume() const;
 
   private:
