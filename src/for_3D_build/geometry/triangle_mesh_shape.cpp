@@ -2,6 +2,7 @@
 #include "bodyfit_error.h"
 
 #include <Simbody.h>
+#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <limits>
 
@@ -214,13 +215,47 @@ std::size_t TriangleMeshShape::numberOfTriangles() const
 
 Real TriangleMeshShape::enclosedVolume() const
 {
-    // The divergence theorem over the surface of the union, relative to one of its points so that
-    // the sum keeps its digits far from the origin.
-    const Vec3d origin = surface_.vertices.front();
-    Real six_volume = 0.0;
-    for (const auto &tri : surface_.triangles)
-        six_volume += (surface_.vertices[tri[0]] - origin)
-                          .dot((surface_.vertices[tri[1]] - origin).cross(surface_.vertices[tri[2]] - origin));
-    return six_volume / 6.0;
+    if (solids_.size() == 1)
+    {
+        // The divergence theorem, relative to one of its points so the sum keeps its digits.
+        const SurfaceMesh &mesh = solids_.front()->mesh;
+        const Vec3d origin = mesh.vertices.front();
+        Real six_volume = 0.0;
+        for (const auto &tri : mesh.triangles)
+            six_volume += (mesh.vertices[tri[0]] - origin)
+                              .dot((mesh.vertices[tri[1]] - origin).cross(mesh.vertices[tri[2]] - origin));
+        return six_volume / 6.0;
+    }
+    // Overlapping solids: along vertical lines on a fine grid, the length of the union of the
+    // solids' inside intervals, exact in z, by the midpoint rule across.
+    const int columns = 1024;
+    const Vec3d size = box_.size();
+    const Real step = std::max(size.x(), size.y()) / columns;
+    const int nx = std::max(1, static_cast<int>(std::ceil(size.x() / step)));
+    const int ny = std::max(1, static_cast<int>(std::ceil(size.y() / step)));
+    std::vector<Real> row_length(nx, 0.0);
+    tbb::parallel_for(0, nx, [&](int i) {
+        std::vector<std::pair<double, double>> intervals;
+        for (int j = 0; j < ny; ++j)
+        {
+            const double x = box_.lower.x() + (i + 0.5) * step, y = box_.lower.y() + (j + 0.5) * step;
+            intervals.clear();
+            for (const auto &solid : solids_)
+                solid->rays.insideIntervals(x, y, intervals);
+            std::sort(intervals.begin(), intervals.end());
+            double covered_to = -std::numeric_limits<double>::max();
+            for (const auto &[enter, leave] : intervals)
+            {
+                const double from = std::max(enter, covered_to);
+                if (leave > from)
+                    row_length[i] += leave - from;
+                covered_to = std::max(covered_to, leave);
+            }
+        }
+    });
+    Real length = 0.0;
+    for (Real l : row_length)
+        length += l;
+    return length * step * step;
 }
 } // namespace bodyfit

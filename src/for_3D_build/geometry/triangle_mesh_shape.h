@@ -48,9 +48,8 @@ class TriangleMeshShape : public Shape
     /** What the repair found and did. */
     const MeshRepairReport &repairReport() const { return report_; }
     std::size_t numberOfTriangles() const;
-    /** Volume of the body by the divergence theorem over the surface of the union: exact for
-     *  separate solids and cavities, and where solids overlap to within the triangles that cross
-     *  another solid's surface. */
+    /** Volume of the body: by the divergence theorem for one solid (with its cavities); for
+     *  overlapping solids, the union of their inside intervals along 1024^2 vertical lines. */
     Real enclosedVolume() const;
 
   private:

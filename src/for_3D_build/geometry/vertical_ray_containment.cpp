@@ -111,6 +111,35 @@ bool VerticalRayContainment::footprintContains(const ProjectedTriangle &t, doubl
     return true;
 }
 
+void VerticalRayContainment::insideIntervals(double x, double y, std::vector<std::pair<double, double>> &intervals) const
+{
+    if (x < box_.lower.x() || x > box_.upper.x() || y < box_.lower.y() || y > box_.upper.y())
+        return;
+    const int i = std::clamp(static_cast<int>((x - lower_x_) / bin_size_), 0, bins_x_ - 1);
+    const int j = std::clamp(static_cast<int>((y - lower_y_) / bin_size_), 0, bins_y_ - 1);
+    const std::size_t bin = static_cast<std::size_t>(i) * bins_y_ + j;
+    std::vector<std::pair<double, int>> crossings;
+    for (int n = bin_start_[bin]; n < bin_start_[bin + 1]; ++n)
+    {
+        const ProjectedTriangle &t = triangles_[bin_triangles_[n]];
+        if (footprintContains(t, x, y))
+            crossings.emplace_back(t.z0 + t.dzdx * (x - t.x[0]) + t.dzdy * (y - t.y[0]), t.facing);
+    }
+    std::sort(crossings.begin(), crossings.end());
+    // From below, the winding number is minus the facings passed so far (all of them lie above).
+    int winding = 0;
+    double enter = 0.0;
+    for (const auto &[z, facing] : crossings)
+    {
+        const int next = winding - facing;
+        if (winding == 0 && next != 0)
+            enter = z;
+        else if (winding != 0 && next == 0)
+            intervals.emplace_back(enter, z);
+        winding = next;
+    }
+}
+
 int VerticalRayContainment::windingNumber(const Vec3d &point) const
 {
     if (!box_.contains(point))

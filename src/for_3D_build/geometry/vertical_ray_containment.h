@@ -23,6 +23,10 @@ class VerticalRayContainment
     int windingNumber(const Vec3d &point) const;
     bool contains(const Vec3d &point) const { return windingNumber(point) != 0; }
 
+    /** The intervals [z_in, z_out] of the vertical line through (x, y) inside the surface
+     *  (winding number not 0), appended to `intervals` in increasing z. */
+    void insideIntervals(double x, double y, std::vector<std::pair<double, double>> &intervals) const;
+
   private:
     /** A triangle projected onto x-y, counter-clockwise, with the plane to find z on it. */
     struct ProjectedTriangle
