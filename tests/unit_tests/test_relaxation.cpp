@@ -1,6 +1,7 @@
 #include "icosphere.h"
 #include "lattice_generator.h"
 #include "relaxation_diagnostics.h"
+#include "close_pair_removal.h"
 #include "relaxation_step.h"
 #include "slice_picture.h"
 #include "triangle_mesh_shape.h"
@@ -193,4 +194,31 @@ TEST(SlicePicture, ShowsTheSlabParticlesAndTheSurfaceContour)
     EXPECT_EQ(count("<circle"), in_slab);
     EXPECT_GT(count("<line"), 20u); // the cut through the sphere mesh
     EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+TEST(Relaxation, CloseParticlesAreThinnedOutDeterministically)
+{
+    const Real dx = 1.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    SPHBody body(system, "sphere", sphereLevelSet(6.0, dx));
+    generateLatticeParticles(body);
+    BaseParticles &particles = body.particles();
+    const std::size_t lattice = particles.size();
+    auto &marker = particles.registerVariable<Real>("Marker");
+    for (std::size_t i = 0; i < lattice; ++i)
+        marker[i] = Real(i);
+    // Put particle 20 almost on particle 10, and 31 and 32 almost on 30: 20, 31 and 32 must go.
+    particles.positions()[20] = particles.positions()[10] + Vecd(0.01, 0.0, 0.0);
+    particles.positions()[31] = particles.positions()[30] + Vecd(0.0, 0.02, 0.0);
+    particles.positions()[32] = particles.positions()[30] + Vecd(0.0, 0.0, 0.2);
+    InnerRelation inner(body);
+    EXPECT_EQ(removeCloseParticles(inner, 0.3), 3u);
+    EXPECT_EQ(particles.size(), lattice - 3);
+    EXPECT_EQ(particles.volumes().size(), lattice - 3);
+    EXPECT_EQ(marker.size(), lattice - 3);
+    EXPECT_EQ(marker[19], 19.0);
+    EXPECT_EQ(marker[20], 21.0); // 20 is gone, the rest moved up in order
+    EXPECT_EQ(marker[29], 30.0);
+    EXPECT_EQ(marker[30], 33.0); // 31 and 32 are gone too
+    EXPECT_EQ(removeCloseParticles(inner, 0.3), 0u); // the lattice itself has nothing that close
 }

@@ -22,7 +22,7 @@ namespace
 template <typename DataType>
 void permute(ParticleVariable<DataType> &variable, const std::vector<std::size_t> &new_to_old)
 {
-    ParticleVariable<DataType> permuted(variable.size());
+    ParticleVariable<DataType> permuted(new_to_old.size());
     for (std::size_t k = 0; k < new_to_old.size(); ++k)
         permuted[k] = variable[new_to_old[k]];
     variable.swap(permuted);
@@ -31,11 +31,12 @@ void permute(ParticleVariable<DataType> &variable, const std::vector<std::size_t
 
 void BaseParticles::reorder(const std::vector<std::size_t> &new_to_old)
 {
-    if (new_to_old.size() != number_of_particles_)
-        throw std::logic_error("reorder: permutation size differs from the number of particles");
+    if (new_to_old.size() > number_of_particles_)
+        throw std::logic_error("reorder: more new particles than old ones");
     for (auto &entry : reals_.variables)
         permute(*entry.second, new_to_old);
     for (auto &entry : vectors_.variables)
         permute(*entry.second, new_to_old);
+    number_of_particles_ = new_to_old.size();
 }
 } // namespace bodyfit

@@ -41,7 +41,8 @@ class BaseParticles
     const std::vector<std::string> &realVariableNames() const { return real_names_; }
     const std::vector<std::string> &vectorVariableNames() const { return vector_names_; }
 
-    /** Permutes every variable: particle k takes the values of old particle new_to_old[k]. */
+    /** Permutes or thins out every variable: particle k takes the values of old particle
+     *  new_to_old[k]; old particles not listed are removed. */
     void reorder(const std::vector<std::size_t> &new_to_old);
 
     ParticleVariable<Vecd> &positions() { return *positions_; }

@@ -10,6 +10,10 @@ struct RelaxationOptions
 {
     /** Add the missing outside neighbours from the level set (see RelaxationAcceleration). */
     bool level_set_correction = true;
+    /** Every this many steps, remove one particle of each pair closer than
+     *  close_pair_fraction * dx (see close_pair_removal.h); 0: never. */
+    int close_pair_interval = 10;
+    Real close_pair_fraction = 0.3;
 };
 
 class RelaxationStep
@@ -22,11 +26,16 @@ class RelaxationStep
     /** Mean interior consistency residual of the configuration the last step started from. */
     Real interiorResidual() { return interior_residual_.exec(); }
     Real lastTimeStep() const { return last_dt_; }
+    /** Particles removed so far as too close to another. */
+    std::size_t removedParticles() const { return removed_particles_; }
 
     SimpleDynamics<SurfaceBounding> &surfaceBounding() { return surface_bounding_; }
 
   private:
     InnerRelation &inner_;
+    RelaxationOptions options_;
+    int steps_ = 0;
+    std::size_t removed_particles_ = 0;
     InteractionDynamics<RelaxationAcceleration> acceleration_;
     ReduceDynamics<RelaxationTimeStep> time_step_;
     SimpleDynamics<PositionUpdate> position_update_;
