@@ -1,0 +1,20 @@
+# Case programs: each folder is one case; the CAD-geometry cases share one driver.
+add_library(bodyfit_cad_case STATIC common/cad_body_case.cpp)
+target_include_directories(bodyfit_cad_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(bodyfit_cad_case PUBLIC bodyfit)
+
+add_subdirectory(test_3d_sphere_relaxation)
+
+# bodyfit_add_cad_case(NAME SOURCE): the program test_3d_NAME and its regression test at --coarse.
+function(bodyfit_add_cad_case name source)
+  add_executable(test_3d_${name} ${source})
+  target_link_libraries(test_3d_${name} PRIVATE bodyfit_cad_case)
+  add_test(NAME ${name}_coarse
+           COMMAND test_3d_${name} --coarse --check --output ${CMAKE_CURRENT_BINARY_DIR}/output/${name})
+  set_tests_properties(${name}_coarse PROPERTIES LABELS "case;regression")
+endfunction()
+
+bodyfit_add_cad_case(propeller test_3d_propeller/propeller.cpp)
+bodyfit_add_cad_case(heart test_3d_heart/heart.cpp)
+bodyfit_add_cad_case(stent_ps test_3d_stent_ps/stent_ps.cpp)
+bodyfit_add_cad_case(stent_cypher test_3d_stent_cypher/stent_cypher.cpp)
