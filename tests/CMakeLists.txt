@@ -10,4 +10,4 @@ target_compile_definitions(bodyfit_unit_tests PRIVATE
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/unit_test_data)
 gtest_discover_tests(bodyfit_unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
-add_subdirectory(3d_examples/test_3d_sphere_relaxation)
+add_subdirectory(3d_examples)
