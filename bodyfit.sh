@@ -50,6 +50,9 @@ case "$command" in
         for resolution in 20 40; do
             "$BUILD_DIR/bench/bench_sphere_relaxation" --resolution "$resolution" "$@"
         done
+        for geometry in heart stent_ps; do
+            "$BUILD_DIR/bench/bench_cad_geometry" --geometry "$geometry" "$@"
+        done
         ;;
     *)
         sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
