@@ -16,6 +16,6 @@ int main(int argc, char *argv[])
     heart.coarse_resolution = 100;       // dx = 1: about 123 k, 3 across the thinnest (atrial) wall
     heart.level_set_refinement = 1;      // the walls are several dx thick
     heart.min_spacing = 0.55;            // not yet the core issue's 0.7: a few pairs below the surface layer
-    heart.slice = bodyfit::SlicePlane{0, 0.0, 0.5}; // a long-axis cut through all four chambers
+    heart.slice = bodyfit::SlicePlane{1, 0.0, 0.5}; // the x-z plane: a long-axis cut through all four chambers
     return bodyfit::runCadBodyCase(heart, argc, argv);
 }

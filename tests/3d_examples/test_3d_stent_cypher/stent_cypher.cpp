@@ -18,6 +18,6 @@ int main(int argc, char *argv[])
     // Not yet the core issue's spacing bounds (0.08, 0.7) with 4 dx across the wall.
     stent.max_spacing_deviation = 0.085;
     stent.min_spacing = 0.53;
-    stent.slice = bodyfit::SlicePlane{0, 0.0, 0.5};
+    stent.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // across the axis, through a ring
     return bodyfit::runCadBodyCase(stent, argc, argv);
 }
