@@ -35,11 +35,11 @@ class TriangleTree
   private:
     struct Node
     {
-        Vec3d lower, upper;
+        Vec3d lower = Vec3d::Zero(), upper = Vec3d::Zero();
         int first = 0, count = 0; // leaf: triangles [first, first + count) of the order
         int left = -1, right = -1; // inner node: children
-        Vec3d centroid;            // area-weighted centroid of the triangles below
-        Vec3d area_normal;         // sum of area times unit normal of the triangles below
+        Vec3d centroid = Vec3d::Zero();    // area-weighted centroid of the triangles below
+        Vec3d area_normal = Vec3d::Zero(); // sum of area times unit normal of the triangles below
         Real radius = 0;           // of the ball around centroid holding the triangles below
     };
     Real windingNumber(const Vec3d &p, int node) const;
