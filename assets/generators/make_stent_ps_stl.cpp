@@ -3,11 +3,10 @@
 // The geometry is PalmazSchatzStentParameters' defaults (cylindrical_pattern_mesher.h); the grid
 // sets the resolution. The output is a pure function of the arguments, so the committed asset can
 // be checked by regenerating it (ctest asset_stent_palmaz_schatz_reproducible).
-#include "bodyfit_error.h"
 #include "cylindrical_pattern_mesher.h"
+#include "generator_arguments.h"
 #include "stl_file.h"
 
-#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -17,57 +16,15 @@ namespace
 const char *const usage = "usage: make_stent_ps_stl OUTPUT [--cells-around 720] [--cells-along 1111]\n"
                           "Writes a Palmaz-Schatz-like slotted-tube stent (mm, axis z, centred at the origin)\n"
                           "as binary STL, meshed on a grid of cells-around x cells-along cells.\n";
-
-int parseCount(const std::string &option, const std::string &text)
-{
-    std::size_t used = 0;
-    int value = 0;
-    try
-    {
-        value = std::stoi(text, &used);
-    }
-    catch (const std::exception &)
-    {
-        used = 0;
-    }
-    if (used != text.size() || text.empty())
-        throw bodyfit::InputError(option + " needs a whole number, got '" + text + "'");
-    return value;
-}
 } // namespace
 
 int main(int argc, char **argv)
 {
-    std::string output_path;
     int cells_around = 720, cells_along = 1111;
-    try
-    {
-        for (int i = 1; i < argc; ++i)
-        {
-            const std::string argument = argv[i];
-            if (argument == "--help" || argument == "-h")
-            {
-                std::cout << usage;
-                return EXIT_SUCCESS;
-            }
-            if (argument == "--cells-around" || argument == "--cells-along")
-            {
-                if (i + 1 >= argc)
-                    throw bodyfit::InputError(argument + " needs a value");
-                const int value = parseCount(argument, argv[++i]);
-                (argument == "--cells-around" ? cells_around : cells_along) = value;
-            }
-            else if (argument.rfind("--", 0) == 0)
-                throw bodyfit::InputError("unknown option '" + argument + "'");
-            else if (output_path.empty())
-                output_path = argument;
-            else
-                throw bodyfit::InputError("only one OUTPUT file may be given, got '" + output_path + "' and '" +
-                                          argument + "'");
-        }
-        if (output_path.empty())
-            throw bodyfit::InputError("no OUTPUT file given");
-
+    bodyfit::generators::GeneratorArguments arguments("make_stent_ps_stl", usage);
+    arguments.option("--cells-around", cells_around);
+    arguments.option("--cells-along", cells_along);
+    return bodyfit::generators::runGenerator(arguments, argc, argv, [&](const std::string &output_path) {
         const bodyfit::PalmazSchatzStentParameters stent;
         bodyfit::CylindricalPatternStats stats;
         const bodyfit::SurfaceMesh mesh =
@@ -81,11 +38,5 @@ int main(int argc, char **argv)
                   << stent.outer_radius << " mm, wall " << stent.wall_thickness << " mm; "
                   << stats.marching_triangles << " marching-squares triangles per face simplified to "
                   << stats.face_triangles << ", " << stats.contour_edges << " wall quads\n";
-        return EXIT_SUCCESS;
-    }
-    catch (const bodyfit::InputError &error)
-    {
-        std::cerr << "make_stent_ps_stl: " << error.what() << "\n" << usage;
-        return EXIT_FAILURE;
-    }
+    });
 }
