@@ -369,7 +369,7 @@ RunEstimate estimateRun(const MeshFacts &mesh, double dx, int refinement)
     const double band_blocks =
         std::min(total_blocks, mesh.surface_area * shell_thickness / std::pow(block_length, Dimensions));
     estimate.level_set_bytes = total_blocks * (sizeof(int) + 1.0) +
-                               band_blocks * (nodes_per_block * (sizeof(Real) + sizeof(Vecd)) + sizeof(std::size_t));
+                               band_blocks * (nodes_per_block * LevelSet::bytes_per_node + sizeof(std::size_t));
     if (!std::isfinite(estimate.level_set_bytes)) // a box or dx beyond double range: no machine has that memory
         estimate.level_set_bytes = std::numeric_limits<double>::infinity();
     return estimate;

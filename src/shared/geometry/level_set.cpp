@@ -77,7 +77,7 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
         }
 
     // Exact signed distance at every node of the band blocks.
-    requireMemory(double(band_blocks.size()) * nodes_per_block_ * (sizeof(Real) + sizeof(Vecd)),
+    requireMemory(double(band_blocks.size()) * nodes_per_block_ * bytes_per_node,
                   "the narrow band of the level set of '" + shape.name() + "'");
     phi_.resize(band_blocks.size() * nodes_per_block_);
     gradient_.resize(phi_.size());
@@ -85,8 +85,8 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
     tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
         const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
         forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
-            phi_[slot * nodes_per_block_ + linearCellIndex(l, local_nodes)] =
-                shape.signedDistanceWithin(nodePosition(first_node + l), band_width);
+            phi_[slot * nodes_per_block_ + linearCellIndex(l, local_nodes)] = static_cast<StoredReal>(
+                shape.signedDistanceWithin(nodePosition(first_node + l), band_width));
         });
     });
     // grad(phi) by central differences; one-sided across the edge of the band.
@@ -110,7 +110,7 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
                 else
                     gradient[d] = 0.0;
             }
-            gradient_[here] = gradient;
+            gradient_[here] = gradient.cast<StoredReal>();
         });
     });
 }
@@ -136,7 +136,7 @@ Real LevelSet::nodePhi(const Arrayi &node) const
 {
     Real far_phi;
     const long slot = nodeSlot(node, far_phi);
-    return slot >= 0 ? phi_[slot] : far_phi;
+    return slot >= 0 ? Real(phi_[slot]) : far_phi;
 }
 
 void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
@@ -176,9 +176,9 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
         Real far_phi;
         const long slot = nodeSlot(node, far_phi);
         if (phi)
-            *phi += w * (slot >= 0 ? phi_[slot] : far_phi);
+            *phi += w * (slot >= 0 ? Real(phi_[slot]) : far_phi);
         if (gradient && slot >= 0)
-            *gradient += w * gradient_[slot];
+            *gradient += w * gradient_[slot].cast<Real>();
     }
 }
 
@@ -207,7 +207,7 @@ void LevelSet::probe(const Vecd &point, Real &phi, Vecd &normal) const
 
 std::size_t LevelSet::memoryBytes() const
 {
-    return block_state_.capacity() * sizeof(int) + phi_.capacity() * sizeof(Real) +
-           gradient_.capacity() * sizeof(Vecd);
+    return block_state_.capacity() * sizeof(int) + phi_.capacity() * sizeof(StoredReal) +
+           gradient_.capacity() * sizeof(StoredVector);
 }
 } // namespace bodyfit

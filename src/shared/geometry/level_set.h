@@ -18,6 +18,11 @@ class LevelSet
   public:
     /** Nodes per block edge; small blocks hug the surface tightly. */
     static constexpr int block_size = 4;
+    /** Nodal values are kept in single precision: within the band their error (1e-7 of the band
+     *  width) is far below the interpolation error, and the band takes half the memory. */
+    using StoredReal = float;
+    using StoredVector = Eigen::Matrix<float, Dimensions, 1>;
+    static constexpr std::size_t bytes_per_node = sizeof(StoredReal) + sizeof(StoredVector);
 
     /** Samples shape.signedDistance() at the nodes of every block within band_width of the
      *  surface; spacing is the node distance (dx, or dx/2 to resolve thinner features). */
@@ -51,7 +56,7 @@ class LevelSet
     Arrayi number_of_blocks_;
     int nodes_per_block_;
     std::vector<int> block_state_; // far_outside, far_inside, or the index of the block's data
-    std::vector<Real> phi_;
-    std::vector<Vecd> gradient_;
+    std::vector<StoredReal> phi_;
+    std::vector<StoredVector> gradient_;
 };
 } // namespace bodyfit
