@@ -229,3 +229,25 @@ TEST(TriangleTree, RayHitsTheFirstTriangleAlongIt)
     EXPECT_EQ(tree.rayHitDistance(Vec3d(5.0, 0.1, 0.0), Vec3d(1, 0, 0), 10.0), 10.0);
     EXPECT_EQ(tree.rayHitDistance(Vec3d(0.2, 0.1, 0.0), Vec3d(0, 0, 1), 2.0), 2.0);
 }
+
+TEST(SurfaceMeshFile, ReadsVtpThroughSimbody)
+{
+    const std::string path = std::string(BODYFIT_TEST_DATA_DIR) + "/cube.vtp";
+    {
+        std::ofstream vtp(path);
+        vtp << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+               "<PolyData>\n<Piece NumberOfPoints=\"8\" NumberOfPolys=\"6\">\n<Points>\n"
+               "<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+        for (int v = 0; v < 8; ++v)
+            vtp << (v & 1) << " " << ((v >> 1) & 1) << " " << ((v >> 2) & 1) << "\n";
+        vtp << "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n"
+               "0 2 3 1 4 5 7 6 0 1 5 4 2 6 7 3 0 4 6 2 1 3 7 5\n</DataArray>\n"
+               "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n4 8 12 16 20 24\n</DataArray>\n"
+               "</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+    }
+    auto cube = TriangleMeshShape::fromFile(path);
+    EXPECT_EQ(cube->numberOfTriangles(), 12u);
+    EXPECT_NEAR(cube->enclosedVolume(), 1.0, 1e-12);
+    EXPECT_TRUE(cube->contains(Vecd(0.5, 0.5, 0.5)));
+    EXPECT_NEAR(cube->signedDistance(Vecd(0.5, 0.5, 0.5)), -0.5, 1e-12);
+}
