@@ -251,3 +251,15 @@ TEST(SurfaceMeshFile, ReadsVtpThroughSimbody)
     EXPECT_TRUE(cube->contains(Vecd(0.5, 0.5, 0.5)));
     EXPECT_NEAR(cube->signedDistance(Vecd(0.5, 0.5, 0.5)), -0.5, 1e-12);
 }
+
+TEST(LevelSet, FindsTheOppositeWallOfAThinPart)
+{
+    const Real dx = 0.25;
+    LevelSetShape plate(TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(3.0, 3.0, 0.5), 2), dx, 2); // 1 thick
+    const Vecd up(0.0, 0.0, 1.0);
+    // From 0.2 below the top face the bottom face is 0.8 away; beyond reach, max_distance.
+    EXPECT_NEAR(plate.levelSet().distanceToOppositeSurface(Vecd(0.3, 0.1, 0.3), up, 2.0), 0.8, 0.5 * dx / 2);
+    EXPECT_EQ(plate.levelSet().distanceToOppositeSurface(Vecd(0.3, 0.1, 0.3), up, 0.5), 0.5);
+    LevelSetShape thick(TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(3.0, 3.0, 3.0), 2), dx);
+    EXPECT_EQ(thick.levelSet().distanceToOppositeSurface(Vecd(0.3, 0.1, 2.8), up, 1.0), 1.0);
+}

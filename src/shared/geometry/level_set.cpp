@@ -205,6 +205,23 @@ void LevelSet::probe(const Vecd &point, Real &phi, Vecd &normal) const
     normal = norm > 0.0 ? Vecd(gradient / norm) : Vecd(Vecd::Zero());
 }
 
+Real LevelSet::distanceToOppositeSurface(const Vecd &point, const Vecd &normal, Real max_distance) const
+{
+    const Real step = 0.5 * spacing_;
+    Real previous = probeSignedDistance(point);
+    for (Real s = step; s <= max_distance; s += step)
+    {
+        const Real phi = probeSignedDistance(point - s * normal);
+        if (phi > previous) // past the middle: the far surface is as far beyond it as its depth
+        {
+            const Real middle = s - 0.5 * step;
+            return std::min(max_distance, middle - std::min(previous, phi));
+        }
+        previous = phi;
+    }
+    return max_distance;
+}
+
 std::size_t LevelSet::memoryBytes() const
 {
     return block_state_.capacity() * sizeof(int) + phi_.capacity() * sizeof(StoredReal) +

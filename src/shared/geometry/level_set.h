@@ -32,6 +32,10 @@ class LevelSet
     /** Unit outward normal; zero far from the surface where phi is flat. */
     Vecd probeNormal(const Vecd &point) const;
     void probe(const Vecd &point, Real &phi, Vecd &normal) const;
+    /** Distance from an inside point to the surface on the far side of the part it is in, along
+     *  -normal, found by walking inward until phi stops falling (the middle of the part): the
+     *  distance to the middle plus the depth there. max_distance if farther than that. */
+    Real distanceToOppositeSurface(const Vecd &point, const Vecd &normal, Real max_distance) const;
 
     Real spacing() const { return spacing_; }
     Real bandWidth() const { return band_width_; }

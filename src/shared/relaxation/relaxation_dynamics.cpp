@@ -13,7 +13,7 @@ constexpr int plane_integral_samples = 256;
 RelaxationAcceleration::RelaxationAcceleration(InnerRelation &inner, bool level_set_correction)
     : LocalDynamics(inner.body()), inner_(inner), kernel_(inner.body().kernel()),
       level_set_(inner.body().shape().levelSet()), level_set_correction_(level_set_correction),
-      cutoff_(inner.body().kernel().cutoffRadius()), positions_(particles_.positions()),
+      cutoff_(inner.body().kernel().cutoffRadius()), dx_(inner.body().dx()), positions_(particles_.positions()),
       volumes_(particles_.volumes()),
       kernel_gradient_sum_(particles_.registerVariable<Vecd>("KernelGradientSum", Vecd::Zero())),
       acceleration_(particles_.registerVariable<Vecd>("Acceleration", Vecd::Zero())),

@@ -34,7 +34,15 @@ class RelaxationAcceleration : public LocalDynamics
         level_set_.probe(positions_[i], phi, normal);
         phi_[i] = phi;
         if (level_set_correction_ && phi > -cutoff_)
+        {
+            // The near wall, and in a part thinner than two cut-offs the opposite wall as well,
+            // whose missing neighbours push the other way; not where the part is thinner than the
+            // level set resolves (a sharp edge), where that would let particles out.
             sum += planeIntegral(phi) * normal;
+            const Real opposite = level_set_.distanceToOppositeSurface(positions_[i], normal, cutoff_ - phi);
+            if (opposite < cutoff_ && opposite - phi >= dx_)
+                sum -= planeIntegral(opposite) * normal;
+        }
         acceleration_[i] = -2.0 * sum;
     }
 
@@ -45,7 +53,7 @@ class RelaxationAcceleration : public LocalDynamics
     const WendlandC2Kernel &kernel_;
     const LevelSet &level_set_;
     bool level_set_correction_;
-    Real cutoff_;
+    Real cutoff_, dx_;
     std::vector<Real> plane_integral_table_; // F'(|phi|) at equal steps over [0, cutoff]
     const ParticleVariable<Vecd> &positions_;
     const ParticleVariable<Real> &volumes_;
@@ -116,6 +124,13 @@ class SurfaceBounding : public LocalDynamics
                 positions_[i] = target;
                 return;
             }
+        }
+        // At an edge too sharp for any of those, an outside particle still goes just inside.
+        if (phi > 0.0)
+        {
+            const Vecd target = positions_[i] - (phi + 0.1 * half_dx_) * normal;
+            if (level_set_.probeSignedDistance(target) < 0.0)
+                positions_[i] = target;
         }
     }
 

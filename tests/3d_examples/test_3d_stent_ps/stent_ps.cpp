@@ -17,7 +17,7 @@ int main(int argc, char *argv[])
     stent.level_set_refinement = 2;
     // Not yet the core issue's spacing bounds (0.08, 0.7) with only 3 dx across wall and struts.
     stent.max_spacing_deviation = 0.10;
-    stent.min_spacing = 0.38;
+    stent.min_spacing = 0.4;
     stent.slice = bodyfit::SlicePlane{2, 7.64, 0.5}; // across the axis, through the end band
     return bodyfit::runCadBodyCase(stent, argc, argv);
 }
