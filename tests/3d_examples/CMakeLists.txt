@@ -16,5 +16,9 @@ endfunction()
 
 bodyfit_add_cad_case(propeller test_3d_propeller/propeller.cpp)
 bodyfit_add_cad_case(heart test_3d_heart/heart.cpp)
+# The heart meets the sphere's bounds at its case resolution (415 k particles, about a minute).
+add_test(NAME heart_case_resolution
+         COMMAND test_3d_heart --check --output ${CMAKE_CURRENT_BINARY_DIR}/output/heart_case)
+set_tests_properties(heart_case_resolution PROPERTIES LABELS "case;regression")
 bodyfit_add_cad_case(stent_ps test_3d_stent_ps/stent_ps.cpp)
 bodyfit_add_cad_case(stent_cypher test_3d_stent_cypher/stent_cypher.cpp)

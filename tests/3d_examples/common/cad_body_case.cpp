@@ -10,7 +10,7 @@ namespace po = boost::program_options;
 
 namespace
 {
-int relaxCadBody(const CadBodyCase &c, const RunOptions &run, bool check)
+int relaxCadBody(const CadBodyCase &c, const RunOptions &run, bool check, const QualityBounds &bounds)
 {
     const Real dx = c.characteristic_length / run.resolution;
 
@@ -68,11 +68,11 @@ int relaxCadBody(const CadBodyCase &c, const RunOptions &run, bool check)
         return 0;
 
     QualityCheck quality;
-    quality.expectNear("particle count / expected", particles / expected, 1.0, c.count_tolerance);
+    quality.expectNear("particle count / expected", particles / expected, 1.0, bounds.count_tolerance);
     quality.expectAtMost("particles outside the mesh", double(outside), 0.0);
-    quality.expectAtMost("D_avg / dx", end.surface_distance, c.max_surface_distance);
-    quality.expectAtMost("spacing std / mean", end.spacing_relative_std, c.max_spacing_deviation);
-    quality.expectAtLeast("minimum spacing / dx", end.spacing_min, c.min_spacing);
+    quality.expectAtMost("D_avg / dx", end.surface_distance, bounds.max_surface_distance);
+    quality.expectAtMost("spacing std / mean", end.spacing_relative_std, bounds.max_spacing_deviation);
+    quality.expectAtLeast("minimum spacing / dx", end.spacing_min, bounds.min_spacing);
     return quality.report(std::cout);
 }
 } // namespace
@@ -95,7 +95,7 @@ try
     RunOptions run = command_line.options();
     if (coarse)
         run.resolution = c.coarse_resolution;
-    return relaxCadBody(c, run, check);
+    return relaxCadBody(c, run, check, coarse ? c.coarse_bounds : c.bounds);
 }
 catch (const InputError &error)
 {

@@ -10,6 +10,15 @@
 
 namespace bodyfit
 {
+/** What --check asserts; by default the sphere case's (the core issue's) bounds. */
+struct QualityBounds
+{
+    Real count_tolerance = 0.05;      // particles within this fraction of volume / dx^3
+    Real max_surface_distance = 0.02; // D_avg / dx
+    Real max_spacing_deviation = 0.08;
+    Real min_spacing = 0.7;           // in dx
+};
+
 struct CadBodyCase
 {
     std::string name;                 // output files are <name>_particles.vtp and so on
@@ -20,11 +29,8 @@ struct CadBodyCase
     int coarse_resolution = 30;       // --coarse: the regression test's
     int level_set_refinement = 2;     // level-set spacing dx / refinement, to resolve thin parts
     SlicePlane slice;                 // the picture: plane position in model units
-    // --check bounds, at the --coarse resolution: by default the core issue's.
-    Real count_tolerance = 0.05;      // particles within this fraction of volume / dx^3
-    Real max_surface_distance = 0.02; // D_avg / dx
-    Real max_spacing_deviation = 0.08;
-    Real min_spacing = 0.7;           // in dx
+    QualityBounds bounds;             // --check at the case resolution
+    QualityBounds coarse_bounds;      // --check --coarse
 };
 
 /** Runs the case with the command line; returns the exit status (2 for bad input). */

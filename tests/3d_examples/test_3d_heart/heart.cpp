@@ -15,7 +15,7 @@ int main(int argc, char *argv[])
     heart.resolution = 150;              // dx = 0.67: about 415 k particles
     heart.coarse_resolution = 100;       // dx = 1: about 123 k, 3 across the thinnest (atrial) wall
     heart.level_set_refinement = 1;      // the walls are several dx thick
-    heart.min_spacing = 0.6;             // not yet the core issue's 0.7: a few pairs below the surface layer
+    heart.coarse_bounds.min_spacing = 0.6; // at dx = 1 not yet 0.7: a few pairs below the surface layer
     heart.slice = bodyfit::SlicePlane{1, 0.0, 0.5}; // the x-z plane: a long-axis cut through all four chambers
     return bodyfit::runCadBodyCase(heart, argc, argv);
 }

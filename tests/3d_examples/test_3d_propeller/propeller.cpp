@@ -17,9 +17,9 @@ int main(int argc, char *argv[])
     propeller.level_set_refinement = 2;
     // Not yet the core issue's bounds (D_avg 0.02, std/mean 0.08, minimum 0.7): particles crowd at
     // the trailing edges, thinner than dx over about a third of each blade's chord.
-    propeller.max_surface_distance = 0.06;
-    propeller.max_spacing_deviation = 0.13;
-    propeller.min_spacing = 0.29; // what the removal of pairs closer than 0.3 dx leaves
+    propeller.coarse_bounds.max_surface_distance = 0.06;
+    propeller.coarse_bounds.max_spacing_deviation = 0.13;
+    propeller.coarse_bounds.min_spacing = 0.29; // what the removal of pairs closer than 0.3 dx leaves
     propeller.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // through the hub and the blades' mid-span
     return bodyfit::runCadBodyCase(propeller, argc, argv);
 }

@@ -16,8 +16,8 @@ int main(int argc, char *argv[])
     stent.coarse_resolution = 86;      // dx = 0.035 mm: about 57 k, 4 across the wall
     stent.level_set_refinement = 2;
     // Not yet the core issue's spacing bounds (0.08, 0.7) with 4 dx across the wall.
-    stent.max_spacing_deviation = 0.085;
-    stent.min_spacing = 0.53;
+    stent.coarse_bounds.max_spacing_deviation = 0.085;
+    stent.coarse_bounds.min_spacing = 0.53;
     stent.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // across the axis, through a ring
     return bodyfit::runCadBodyCase(stent, argc, argv);
 }

@@ -16,8 +16,8 @@ int main(int argc, char *argv[])
     stent.coarse_resolution = 80;      // dx = 0.04 mm: about 72 k, 3 across the wall
     stent.level_set_refinement = 2;
     // Not yet the core issue's spacing bounds (0.08, 0.7) with only 3 dx across wall and struts.
-    stent.max_spacing_deviation = 0.10;
-    stent.min_spacing = 0.4;
+    stent.coarse_bounds.max_spacing_deviation = 0.10;
+    stent.coarse_bounds.min_spacing = 0.4;
     stent.slice = bodyfit::SlicePlane{2, 7.64, 0.5}; // across the axis, through the end band
     return bodyfit::runCadBodyCase(stent, argc, argv);
 }
