@@ -132,13 +132,6 @@ long LevelSet::nodeSlot(const Arrayi &node, Real &far_phi) const
            static_cast<long>(linearCellIndex(local, Arrayi::Constant(block_size)));
 }
 
-Real LevelSet::nodePhi(const Arrayi &node) const
-{
-    Real far_phi;
-    const long slot = nodeSlot(node, far_phi);
-    return slot >= 0 ? Real(phi_[slot]) : far_phi;
-}
-
 void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
 {
     const Vecd scaled = (point - origin_) / spacing_;

@@ -50,7 +50,6 @@ class LevelSet
     Vecd nodePosition(const Arrayi &node) const { return origin_ + node.cast<Real>().matrix() * spacing_; }
     /** Data slot of a node, or -1 with phi set to the far value when its block holds none. */
     long nodeSlot(const Arrayi &node, Real &far_phi) const;
-    Real nodePhi(const Arrayi &node) const;
     void interpolate(const Vecd &point, Real *phi, Vecd *gradient) const;
 
     Vecd origin_;

@@ -54,10 +54,4 @@ void CellLinkedList::build(const std::vector<Vecd> &positions)
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) { sorted_positions_[k] = positions[sorted_particles_[k]]; });
 }
 
-std::size_t CellLinkedList::memoryBytes() const
-{
-    return (cell_start_.capacity() + particle_cells_.capacity() + sorted_particles_.capacity()) *
-               sizeof(std::uint32_t) +
-           sorted_positions_.capacity() * sizeof(Vecd);
-}
 } // namespace bodyfit

@@ -42,7 +42,6 @@ class CellLinkedList
     /** Particle indices in cell order, as of the last build. */
     const std::vector<std::uint32_t> &particlesInCellOrder() const { return sorted_particles_; }
     Real cutoff() const { return cutoff_; }
-    std::size_t memoryBytes() const;
 
   private:
     Arrayi cellOf(const Vecd &point) const

@@ -29,8 +29,6 @@ class RelaxationStep
     /** Particles removed so far as too close to another. */
     std::size_t removedParticles() const { return removed_particles_; }
 
-    SimpleDynamics<SurfaceBounding> &surfaceBounding() { return surface_bounding_; }
-
   private:
     InnerRelation &inner_;
     RelaxationOptions options_;
