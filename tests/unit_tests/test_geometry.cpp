@@ -173,6 +173,27 @@ TEST(LevelSet, NormalsPointOutwardAtSharpEdgesAndCorners)
     EXPECT_GT(checked, 500);
 }
 
+TEST(LevelSet, ResolvesBothSidesOfAPlateThinnerThanTwoDx)
+{
+    // A plate 1.25 dx thick: its phi = -dx/2 surfaces lie 0.125 dx either side of the middle,
+    // inside the level-set cells that the middle runs through.
+    const Real dx = 0.1, half_thickness = 0.0625;
+    LevelSetShape plate(TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(1.0, 1.0, half_thickness), 1), dx, 2);
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<Real> across(-0.5, 0.5), depth(0.005, half_thickness - 0.002);
+    for (int n = 0; n < 2000; ++n)
+    {
+        const Real side = n % 2 ? 1.0 : -1.0;
+        const Real distance_to_surface = depth(random);
+        const Vecd p(across(random), across(random), side * (half_thickness - distance_to_surface));
+        Real phi;
+        Vecd normal;
+        plate.levelSet().probe(p, phi, normal);
+        EXPECT_NEAR(phi, -distance_to_surface, 0.02 * dx) << p.transpose();
+        EXPECT_GT(normal.z() * side, 0.99) << p.transpose() << " normal " << normal.transpose();
+    }
+}
+
 TEST(SurfaceMeshFile, ReadsObjThroughSimbodyAndRejectsUnknownFormats)
 {
     const std::string path = std::string(BODYFIT_TEST_DATA_DIR) + "/cube.obj";

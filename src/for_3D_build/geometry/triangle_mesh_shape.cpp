@@ -205,6 +205,19 @@ Real TriangleMeshShape::signedDistanceWithin(const Vecd &point, Real max_distanc
     return contains(point) ? -distance : distance;
 }
 
+Real TriangleMeshShape::signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const
+{
+    Vec3d closest;
+    const Real distance = distance_tree_->closestPointWithin(point, max_distance, closest);
+    const bool inside = contains(point);
+    normal.setZero();
+    // On the surface, to rounding, the direction to the nearest point is noise.
+    const Real on_surface = 1e-9 * (box_.upper - box_.lower).norm();
+    if (distance > on_surface && distance < max_distance)
+        normal = (inside ? closest - point : point - closest) / distance;
+    return inside ? -distance : distance;
+}
+
 std::size_t TriangleMeshShape::numberOfTriangles() const
 {
     std::size_t count = 0;

@@ -40,6 +40,7 @@ class TriangleMeshShape : public Shape
     bool contains(const Vecd &point) const override;
     Real signedDistance(const Vecd &point) const override;
     Real signedDistanceWithin(const Vecd &point, Real max_distance) const override;
+    Real signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const override;
     BoundingBox boundingBox() const override { return box_; }
 
     /** The triangles on the surface of the union of the solids, and their tree. */

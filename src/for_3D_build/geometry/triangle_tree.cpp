@@ -228,6 +228,13 @@ Real TriangleTree::squaredDistanceToBox(const Vec3d &p, const Node &node)
 
 Real TriangleTree::distanceWithin(const Vec3d &p, Real max_distance) const
 {
+    Vec3d closest;
+    return closestPointWithin(p, max_distance, closest);
+}
+
+Real TriangleTree::closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &closest) const
+{
+    closest = p;
     if (nodes_.empty())
         return max_distance;
     // The root box bounds every triangle, so nothing is farther than its farthest corner.
@@ -250,7 +257,12 @@ Real TriangleTree::distanceWithin(const Vec3d &p, Real max_distance) const
                 const auto &tri = mesh_.triangles[triangle_order_[k]];
                 const Vec3d q =
                     closestPointOnTriangle(p, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]]);
-                best_squared = std::min(best_squared, (p - q).squaredNorm());
+                const Real squared = (p - q).squaredNorm();
+                if (squared < best_squared)
+                {
+                    best_squared = squared;
+                    closest = q;
+                }
             }
             continue;
         }

@@ -26,6 +26,9 @@ class TriangleTree
 
     /** Distance from p to the nearest triangle, or max_distance if none is nearer. */
     Real distanceWithin(const Vec3d &p, Real max_distance) const;
+    /** The same, and the nearest surface point; `closest` is p itself when nothing is nearer
+     *  than max_distance. */
+    Real closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &closest) const;
     /** Generalized winding number at p: 1 inside an outward closed surface, 0 outside. */
     Real windingNumber(const Vec3d &p) const;
     /** Distance along the ray origin + t direction (direction of unit length) to the first

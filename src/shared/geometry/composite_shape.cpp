@@ -47,6 +47,35 @@ Real CompositeShape::signedDistanceWithin(const Vecd &point, Real max_distance) 
     return distance;
 }
 
+// The normal is the one of the shape that decides the distance: the nearest added one, or a
+// subtracted one, turned round, where that one is nearer.
+Real CompositeShape::signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const
+{
+    if (added_.empty())
+        throw InputError("composite shape '" + name() + "' has no shape added to it");
+    Real distance = std::numeric_limits<Real>::max();
+    Vecd shape_normal;
+    for (const auto &shape : added_)
+    {
+        const Real d = shape->signedDistanceAndNormalWithin(point, max_distance, shape_normal);
+        if (d < distance)
+        {
+            distance = d;
+            normal = shape_normal;
+        }
+    }
+    for (const auto &shape : subtracted_)
+    {
+        const Real d = -shape->signedDistanceAndNormalWithin(point, max_distance, shape_normal);
+        if (d > distance)
+        {
+            distance = d;
+            normal = -shape_normal;
+        }
+    }
+    return distance;
+}
+
 BoundingBox CompositeShape::boundingBox() const
 {
     BoundingBox box;

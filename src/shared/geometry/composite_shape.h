@@ -20,6 +20,7 @@ class CompositeShape : public Shape
     bool contains(const Vecd &point) const override;
     Real signedDistance(const Vecd &point) const override;
     Real signedDistanceWithin(const Vecd &point, Real max_distance) const override;
+    Real signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const override;
     /** The box of the added shapes: subtraction can only shrink the region. */
     BoundingBox boundingBox() const override;
 

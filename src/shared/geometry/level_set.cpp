@@ -5,6 +5,7 @@
 
 #include <tbb/parallel_for.h>
 #include <cmath>
+#include <limits>
 
 namespace bodyfit
 {
@@ -17,6 +18,9 @@ int nodesPerBlock()
         n *= LevelSet::block_size;
     return n;
 }
+
+/** Normals more than 100 degrees apart belong to opposite sides of a part, not to one edge. */
+constexpr Real opposing_normals = -0.17;
 
 Arrayi unitOffset(int axis)
 {
@@ -76,8 +80,9 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
             band_blocks.push_back(n);
         }
 
-    // Exact signed distance at every node of the band blocks.
-    requireMemory(double(band_blocks.size()) * nodes_per_block_ * bytes_per_node,
+    // Exact signed distance at every node of the band blocks, and the exact normal where the
+    // shape knows it.
+    requireMemory(double(band_blocks.size()) * nodes_per_block_ * (bytes_per_node + sizeof(StoredVector)),
                   "the narrow band of the level set of '" + shape.name() + "'");
     phi_.resize(band_blocks.size() * nodes_per_block_);
     gradient_.resize(phi_.size());
@@ -85,16 +90,38 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
     tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
         const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
         forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
-            phi_[slot * nodes_per_block_ + linearCellIndex(l, local_nodes)] = static_cast<StoredReal>(
-                shape.signedDistanceWithin(nodePosition(first_node + l), band_width));
+            const std::size_t here = slot * nodes_per_block_ + linearCellIndex(l, local_nodes);
+            Vecd normal;
+            phi_[here] = static_cast<StoredReal>(
+                shape.signedDistanceAndNormalWithin(nodePosition(first_node + l), band_width, normal));
+            gradient_[here] = normal.cast<StoredReal>();
         });
     });
-    // grad(phi) by central differences; one-sided across the edge of the band.
+    // grad(phi) by central differences (one-sided across the edge of the band): smooth round
+    // edges and corners, where the particles' wall model wants it. But next to the middle of a
+    // part thinner than a few nodes, where a neighbour's nearest surface is the opposite one
+    // (normals more than 100 degrees apart, as in interpolate()), the differences cancel across
+    // it and leave a short vector that points anywhere: there the exact normal stays.
+    std::vector<StoredVector> differences(phi_.size());
     tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
         const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
         forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
             const Arrayi node = first_node + l;
             const std::size_t here = slot * nodes_per_block_ + linearCellIndex(l, local_nodes);
+            const Vecd exact = gradient_[here].cast<Real>();
+            bool beside_middle = false;
+            for (int d = 0; d < Dimensions && exact.squaredNorm() > 0.0; ++d)
+                for (int side = -1; side <= 1; side += 2)
+                {
+                    Real far_phi;
+                    const long other = nodeSlot(node + side * unitOffset(d), far_phi);
+                    beside_middle = beside_middle || (other >= 0 && exact.dot(gradient_[other].cast<Real>()) < opposing_normals);
+                }
+            if (beside_middle)
+            {
+                differences[here] = gradient_[here];
+                return;
+            }
             Vecd gradient;
             for (int d = 0; d < Dimensions; ++d)
             {
@@ -110,9 +137,10 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
                 else
                     gradient[d] = 0.0;
             }
-            gradient_[here] = gradient.cast<StoredReal>();
+            differences[here] = gradient.cast<StoredReal>();
         });
     });
+    gradient_.swap(differences);
 }
 
 long LevelSet::nodeSlot(const Arrayi &node, Real &far_phi) const
@@ -134,6 +162,7 @@ long LevelSet::nodeSlot(const Arrayi &node, Real &far_phi) const
 
 void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
 {
+    constexpr int corners = 1 << Dimensions;
     const Vecd scaled = (point - origin_) / spacing_;
     Arrayi cell;
     Vecd weight;
@@ -152,11 +181,12 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
         cell[d] = static_cast<int>(floor_value);
         weight[d] = scaled[d] - floor_value;
     }
-    if (phi)
-        *phi = 0.0;
-    if (gradient)
-        gradient->setZero();
-    for (int corner = 0; corner < (1 << Dimensions); ++corner)
+    Real corner_phi[corners], corner_weight[corners];
+    Vecd corner_gradient[corners], corner_offset[corners];
+    bool all_stored = true;
+    Real interpolated_phi = 0.0;
+    Vecd interpolated_gradient = Vecd::Zero();
+    for (int corner = 0; corner < corners; ++corner)
     {
         Arrayi node = cell;
         Real w = 1.0;
@@ -168,11 +198,57 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
         }
         Real far_phi;
         const long slot = nodeSlot(node, far_phi);
-        if (phi)
-            *phi += w * (slot >= 0 ? Real(phi_[slot]) : far_phi);
-        if (gradient && slot >= 0)
-            *gradient += w * gradient_[slot].cast<Real>();
+        all_stored = all_stored && slot >= 0;
+        corner_phi[corner] = slot >= 0 ? Real(phi_[slot]) : far_phi;
+        corner_gradient[corner] = slot >= 0 ? Vecd(gradient_[slot].cast<Real>()) : Vecd(Vecd::Zero());
+        corner_weight[corner] = w;
+        for (int d = 0; d < Dimensions; ++d)
+            corner_offset[corner][d] = (weight[d] - ((corner >> d) & 1)) * spacing_;
+        interpolated_phi += w * corner_phi[corner];
+        interpolated_gradient += w * corner_gradient[corner];
     }
+
+    // Inside, in a cell that the middle of a thin part (where the nearest surface changes sides)
+    // runs through, corners on its two sides have opposing normals (more than 100 degrees apart:
+    // a right-angled edge is left to interpolation), and interpolating across
+    // blurs phi and turns the normal anywhere. There phi is the largest of the corners' planes,
+    // phi_c + N_c . (x - x_c), as the distance to the nearer side is, and the normal that side's.
+    // Interpolation overestimates phi there (phi is convex across the middle), so a larger
+    // largest plane means no such middle: near a concave edge, where a face's plane runs on
+    // through the body, interpolation is the better answer.
+    if (all_stored && interpolated_phi < 0.0)
+    {
+        bool opposing = false;
+        for (int c = 0; c < corners && !opposing; ++c)
+            for (int k = c + 1; k < corners && !opposing; ++k)
+                opposing = corner_gradient[c].dot(corner_gradient[k]) < opposing_normals;
+        if (opposing)
+        {
+            int nearest_side = 0;
+            Real largest_plane = -std::numeric_limits<Real>::max();
+            for (int c = 0; c < corners; ++c)
+            {
+                const Real plane = corner_phi[c] + corner_gradient[c].dot(corner_offset[c]);
+                if (plane > largest_plane)
+                {
+                    largest_plane = plane;
+                    nearest_side = c;
+                }
+            }
+            if (largest_plane < interpolated_phi)
+            {
+                interpolated_phi = largest_plane;
+                interpolated_gradient.setZero();
+                for (int c = 0; c < corners; ++c)
+                    if (corner_gradient[c].dot(corner_gradient[nearest_side]) > 0.0)
+                        interpolated_gradient += corner_weight[c] * corner_gradient[c];
+            }
+        }
+    }
+    if (phi)
+        *phi = interpolated_phi;
+    if (gradient)
+        *gradient = interpolated_gradient;
 }
 
 Real LevelSet::probeSignedDistance(const Vecd &point) const

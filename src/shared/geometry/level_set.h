@@ -2,7 +2,9 @@
 // blocks of nodes near the surface: a block whose centre is farther from the surface than the
 // band plus its own half-diagonal keeps one flag (far inside / far outside) instead of data, so
 // memory grows with the surface area. phi and the normal N = grad(phi)/|grad(phi)| are
-// interpolated multilinearly from the nodes.
+// interpolated multilinearly from the nodes, except in the cells that the middle of a thin part
+// runs through: there they are those of the nearer side (see interpolate()), so a part down to
+// one node across keeps the right normal on either side of its middle.
 #pragma once
 
 #include "base_data_type.h"

@@ -22,6 +22,15 @@ class Shape
     /** As signedDistance, but a shape may answer +-max_distance for points farther than that
      *  from its surface: narrow-band queries need no more, and far points are then cheap. */
     virtual Real signedDistanceWithin(const Vecd &point, Real /*max_distance*/) const { return signedDistance(point); }
+    /** As signedDistanceWithin, with the outward unit normal of the nearest surface point (the
+     *  distance's gradient, right on either side of the middle of a thin part, where differences
+     *  of distances are not); a zero normal where the shape does not know it or the point is
+     *  farther than max_distance. */
+    virtual Real signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const
+    {
+        normal.setZero();
+        return signedDistanceWithin(point, max_distance);
+    }
     virtual BoundingBox boundingBox() const = 0;
 
   private:

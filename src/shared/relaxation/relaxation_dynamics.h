@@ -94,13 +94,16 @@ class PositionUpdate : public LocalDynamics
 };
 
 /** Puts every particle that strays beyond phi = -dx/2 back onto that surface along the normal
- *  (Eq. 9), without pulling it across a part thinner than dx. */
+ *  (Eq. 9). A part thinner than dx has no phi = -dx/2: there the particle goes to the middle of
+ *  the part instead, and stays there. Stepping towards -dx/2 regardless would push it, at every
+ *  step, along the tilted normal of a tapering part (a trailing edge) into the thicker part,
+ *  which then holds more particles than it has room for. */
 class SurfaceBounding : public LocalDynamics
 {
   public:
     explicit SurfaceBounding(SPHBody &body)
         : LocalDynamics(body), positions_(body.particles().positions()),
-          level_set_(body.shape().levelSet()), half_dx_(0.5 * body.dx()) {}
+          level_set_(body.shape().levelSet()), dx_(body.dx()), half_dx_(0.5 * body.dx()) {}
 
     void update(std::size_t i, Real)
     {
@@ -109,17 +112,22 @@ class SurfaceBounding : public LocalDynamics
         level_set_.probe(positions_[i], phi, normal);
         if (phi < -half_dx_)
             return;
-        // In a part thinner than dx there is no phi = -dx/2: the full step would cross the middle
-        // of the part, where the nearest surface and so the normal turn round, towards its other
-        // side. Take the longest of step, step/2, step/4 that goes deeper without crossing.
-        Real step = phi + half_dx_;
+        const Real opposite = level_set_.distanceToOppositeSurface(positions_[i], normal, dx_ + std::max(phi, Real(0)));
+        const Real thickness = opposite - phi;
+        const Real depth = thickness < dx_ ? 0.5 * thickness : half_dx_;
+        if (phi + depth <= 0.0)
+            return;
+        // Never past the middle of the part, where the nearest surface and so the normal turn
+        // round (by more than 120 degrees; at an edge of the part they turn less): take the
+        // longest of step, step/2, step/4 that goes deeper without crossing it.
+        Real step = phi + depth;
         for (int attempt = 0; attempt < 3; ++attempt, step *= 0.5)
         {
             const Vecd target = positions_[i] - step * normal;
             Real target_phi;
             Vecd target_normal;
             level_set_.probe(target, target_phi, target_normal);
-            if (target_phi < phi && target_normal.dot(normal) > 0.0)
+            if (target_phi < phi && target_normal.dot(normal) > -0.5)
             {
                 positions_[i] = target;
                 return;
@@ -137,7 +145,7 @@ class SurfaceBounding : public LocalDynamics
   private:
     ParticleVariable<Vecd> &positions_;
     const LevelSet &level_set_;
-    Real half_dx_;
+    Real dx_, half_dx_;
 };
 
 /** Mean |S_i| dx over interior particles (phi < -2h): the zero-order consistency residual that
