@@ -115,6 +115,36 @@ struct TriangleMeshShape::Solid
     std::unique_ptr<TriangleTree> winding_tree;
 };
 
+namespace
+{
+/** Splits of a triangle that crosses into another solid: its edges are cut to 1/32, so the
+ *  surface of the union is found to a thirty-second of the facet size. */
+constexpr int visible_part_splits = 5;
+
+/** Appends to `out` the part of triangle t outside the other solids: t whole if no corner is
+ *  hidden, nothing if all are, otherwise its four halves-by-edge in turn; after the last split
+ *  a piece goes by its centre. Pieces keep t's orientation. */
+template <class HiddenTest>
+void appendVisiblePart(const std::array<Vec3d, 3> &t, const HiddenTest &hidden, int splits, SurfaceMesh &out)
+{
+    const int hidden_corners = int(hidden(t[0])) + int(hidden(t[1])) + int(hidden(t[2]));
+    if (hidden_corners == 3 || (hidden_corners > 0 && splits == 0 && hidden((t[0] + t[1] + t[2]) / 3.0)))
+        return;
+    if (hidden_corners == 0 || splits == 0)
+    {
+        const int first = static_cast<int>(out.vertices.size());
+        out.vertices.insert(out.vertices.end(), t.begin(), t.end());
+        out.triangles.push_back({first, first + 1, first + 2});
+        return;
+    }
+    const Vec3d ab = 0.5 * (t[0] + t[1]), bc = 0.5 * (t[1] + t[2]), ca = 0.5 * (t[2] + t[0]);
+    appendVisiblePart({t[0], ab, ca}, hidden, splits - 1, out);
+    appendVisiblePart({ab, t[1], bc}, hidden, splits - 1, out);
+    appendVisiblePart({ca, bc, t[2]}, hidden, splits - 1, out);
+    appendVisiblePart({ab, bc, ca}, hidden, splits - 1, out);
+}
+} // namespace
+
 TriangleMeshShape::TriangleMeshShape(const std::string &name, const SurfaceMesh &mesh) : Shape(name)
 {
     for (auto &solid : mergeSeparateSolids(repairSurfaceMesh(validated(name, mesh), report_)))
@@ -122,21 +152,31 @@ TriangleMeshShape::TriangleMeshShape(const std::string &name, const SurfaceMesh 
     for (const auto &solid : solids_)
         box_.add(solid->box);
 
-    // The surface of the union: where solids overlap, a triangle inside another solid is not part
-    // of it and must not attract distance queries.
+    // The surface of the union: where solids overlap, the part of a triangle inside another solid
+    // is not part of it and must not attract distance queries (a blade's faces inside the hub).
     for (std::size_t s = 0; s < solids_.size(); ++s)
     {
+        const auto inside_other = [&](const Vec3d &p) {
+            for (std::size_t o = 0; o < solids_.size(); ++o)
+                if (o != s && solids_[o]->contains(p))
+                    return true;
+            return false;
+        };
         const SurfaceMesh &part = solids_[s]->mesh;
         const int offset = static_cast<int>(surface_.vertices.size());
         surface_.vertices.insert(surface_.vertices.end(), part.vertices.begin(), part.vertices.end());
+        std::vector<char> hidden(part.vertices.size(), 0);
+        if (solids_.size() > 1)
+            tbb::parallel_for(std::size_t(0), part.vertices.size(),
+                              [&](std::size_t v) { hidden[v] = inside_other(part.vertices[v]); });
         for (const auto &tri : part.triangles)
         {
-            bool hidden = false;
-            for (std::size_t o = 0; o < solids_.size() && !hidden; ++o)
-                hidden = o != s && solids_[o]->contains(part.vertices[tri[0]]) &&
-                         solids_[o]->contains(part.vertices[tri[1]]) && solids_[o]->contains(part.vertices[tri[2]]);
-            if (!hidden)
+            const int hidden_corners = hidden[tri[0]] + hidden[tri[1]] + hidden[tri[2]];
+            if (hidden_corners == 0)
                 surface_.triangles.push_back({tri[0] + offset, tri[1] + offset, tri[2] + offset});
+            else if (hidden_corners < 3)
+                appendVisiblePart({part.vertices[tri[0]], part.vertices[tri[1]], part.vertices[tri[2]]}, inside_other,
+                                  visible_part_splits, surface_);
         }
     }
     distance_tree_ = std::make_unique<TriangleTree>(surface_);

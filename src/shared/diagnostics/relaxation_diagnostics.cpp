@@ -1,5 +1,6 @@
 #include "relaxation_diagnostics.h"
 #include "atomic_file.h"
+#include "relaxation_dynamics.h"
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -69,7 +70,10 @@ RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real las
                 if (phi[i] >= -dx)
                 {
                     ++sum.surface;
-                    sum.surface_distance += std::abs(phi[i] + 0.5 * dx) / dx;
+                    const Real target = phi[i] >= -0.5 * dx
+                                            ? SurfaceBounding::targetDepth(level_set, positions[i], phi[i], normal[i], dx)
+                                            : 0.5 * dx;
+                    sum.surface_distance += std::abs(phi[i] + target) / dx;
                     sum.residual_surface += residual;
                 }
                 if (phi[i] < interior_phi)

@@ -16,7 +16,9 @@ struct RelaxationDiagnostics
     std::size_t particles = 0;
     std::size_t surface_particles = 0;  // within dx of the surface (phi >= -dx)
     std::size_t interior_particles = 0; // phi < -2h
-    double surface_distance = 0;        // D_avg: mean |phi + dx/2| of the surface layer
+    double surface_distance = 0;        // D_avg: mean |phi + dx/2| of the surface layer; in a
+                                        // part thinner than dx, which has no phi = -dx/2, the
+                                        // distance from its middle, where bounding puts them
     double kinetic_energy = 0;          // sum m |v|^2 / 2 with v = a dt / 2 of the last step
     double max_acceleration = 0;
     double residual_interior = 0;       // mean |sum_j V_j grad W_ij| dx

@@ -112,9 +112,7 @@ class SurfaceBounding : public LocalDynamics
         level_set_.probe(positions_[i], phi, normal);
         if (phi < -half_dx_)
             return;
-        const Real opposite = level_set_.distanceToOppositeSurface(positions_[i], normal, dx_ + std::max(phi, Real(0)));
-        const Real thickness = opposite - phi;
-        const Real depth = thickness < dx_ ? 0.5 * thickness : half_dx_;
+        const Real depth = targetDepth(level_set_, positions_[i], phi, normal, dx_);
         if (phi + depth <= 0.0)
             return;
         // Never past the middle of the part, where the nearest surface and so the normal turn
@@ -140,6 +138,15 @@ class SurfaceBounding : public LocalDynamics
             if (level_set_.probeSignedDistance(target) < 0.0)
                 positions_[i] = target;
         }
+    }
+
+    /** How deep below the surface bounding puts a particle at `point` (with its phi and normal):
+     *  dx/2, or half the thickness of a part thinner than dx. */
+    static Real targetDepth(const LevelSet &level_set, const Vecd &point, Real phi, const Vecd &normal, Real dx)
+    {
+        const Real opposite = level_set.distanceToOppositeSurface(point, normal, dx + std::max(phi, Real(0)));
+        const Real thickness = opposite - phi;
+        return thickness < dx ? 0.5 * thickness : 0.5 * dx;
     }
 
   private:
