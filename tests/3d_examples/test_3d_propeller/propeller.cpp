@@ -15,13 +15,16 @@ int main(int argc, char *argv[])
     propeller.resolution = 300;              // dx = 0.33: about 300 k particles
     propeller.coarse_resolution = 200;       // dx = 0.5: about 86 k
     propeller.level_set_refinement = 2;
-    // Not yet the core issue's bounds (D_avg 0.02, std/mean 0.08, minimum 0.7): particles crowd at
-    // the trailing edges, thinner than dx over about a third of each blade's chord.
-    propeller.coarse_bounds.max_surface_distance = 0.06;
-    propeller.coarse_bounds.max_spacing_deviation = 0.13;
-    // No minimum-spacing check: the last step removes every pair closer than 0.3 dx, so the
-    // minimum (0.31) is set by that removal, not by the relaxation.
-    propeller.coarse_bounds.min_spacing = 0.0;
+    // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution): the core
+    // issue's spacing deviation (0.08) holds (0.073; 0.061 at the case resolution), but not its
+    // D_avg (0.035; 0.037), which counts the particles in the middle of 2-dx-thick blade parts,
+    // within dx of both sides, nor its minimum spacing (0.41 at both), which a few particles
+    // jittering in the thinnest parts set. The pair removal keeps it above 0.3 at every tenth
+    // step, the last included, so the check's 0.35 is the relaxation's, not the removal's.
+    propeller.coarse_bounds.max_surface_distance = 0.045;
+    propeller.coarse_bounds.min_spacing = 0.35;
+    propeller.bounds.max_surface_distance = 0.045;
+    propeller.bounds.min_spacing = 0.35;
     propeller.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // through the hub and the blades' mid-span
     return bodyfit::runCadBodyCase(propeller, argc, argv);
 }
