@@ -103,6 +103,7 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
     // (normals more than 100 degrees apart, as in interpolate()), the differences cancel across
     // it and leave a short vector that points anywhere: there the exact normal stays.
     std::vector<StoredVector> differences(phi_.size());
+    beside_middle_.assign(phi_.size(), 0);
     tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
         const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
         forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
@@ -117,6 +118,7 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
                     const long other = nodeSlot(node + side * unitOffset(d), far_phi);
                     beside_middle = beside_middle || (other >= 0 && exact.dot(gradient_[other].cast<Real>()) < opposing_normals);
                 }
+            beside_middle_[here] = beside_middle;
             if (beside_middle)
             {
                 differences[here] = gradient_[here];
@@ -181,9 +183,9 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
         cell[d] = static_cast<int>(floor_value);
         weight[d] = scaled[d] - floor_value;
     }
-    Real corner_phi[corners], corner_weight[corners];
-    Vecd corner_gradient[corners], corner_offset[corners];
-    bool all_stored = true;
+    long corner_slot[corners];
+    Real corner_weight[corners];
+    bool all_stored = true, beside_middle = false;
     Real interpolated_phi = 0.0;
     Vecd interpolated_gradient = Vecd::Zero();
     for (int corner = 0; corner < corners; ++corner)
@@ -198,26 +200,30 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
         }
         Real far_phi;
         const long slot = nodeSlot(node, far_phi);
-        all_stored = all_stored && slot >= 0;
-        corner_phi[corner] = slot >= 0 ? Real(phi_[slot]) : far_phi;
-        corner_gradient[corner] = slot >= 0 ? Vecd(gradient_[slot].cast<Real>()) : Vecd(Vecd::Zero());
+        corner_slot[corner] = slot;
         corner_weight[corner] = w;
-        for (int d = 0; d < Dimensions; ++d)
-            corner_offset[corner][d] = (weight[d] - ((corner >> d) & 1)) * spacing_;
-        interpolated_phi += w * corner_phi[corner];
-        interpolated_gradient += w * corner_gradient[corner];
+        all_stored = all_stored && slot >= 0;
+        interpolated_phi += w * (slot >= 0 ? Real(phi_[slot]) : far_phi);
+        if (slot >= 0)
+        {
+            interpolated_gradient += w * gradient_[slot].cast<Real>();
+            beside_middle = beside_middle || beside_middle_[slot];
+        }
     }
 
     // Inside, in a cell that the middle of a thin part (where the nearest surface changes sides)
     // runs through, corners on its two sides have opposing normals (more than 100 degrees apart:
-    // a right-angled edge is left to interpolation), and interpolating across
-    // blurs phi and turns the normal anywhere. There phi is the largest of the corners' planes,
+    // a right-angled edge is left to interpolation), and interpolating across blurs phi and
+    // turns the normal anywhere. There phi is the largest of the corners' planes,
     // phi_c + N_c . (x - x_c), as the distance to the nearer side is, and the normal that side's.
     // Interpolation overestimates phi there (phi is convex across the middle), so a larger
     // largest plane means no such middle: near a concave edge, where a face's plane runs on
     // through the body, interpolation is the better answer.
-    if (all_stored && interpolated_phi < 0.0)
+    if (beside_middle && all_stored && interpolated_phi < 0.0)
     {
+        Vecd corner_gradient[corners];
+        for (int c = 0; c < corners; ++c)
+            corner_gradient[c] = gradient_[corner_slot[c]].cast<Real>();
         bool opposing = false;
         for (int c = 0; c < corners && !opposing; ++c)
             for (int k = c + 1; k < corners && !opposing; ++k)
@@ -228,7 +234,10 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
             Real largest_plane = -std::numeric_limits<Real>::max();
             for (int c = 0; c < corners; ++c)
             {
-                const Real plane = corner_phi[c] + corner_gradient[c].dot(corner_offset[c]);
+                Vecd offset;
+                for (int d = 0; d < Dimensions; ++d)
+                    offset[d] = (weight[d] - ((c >> d) & 1)) * spacing_;
+                const Real plane = Real(phi_[corner_slot[c]]) + corner_gradient[c].dot(offset);
                 if (plane > largest_plane)
                 {
                     largest_plane = plane;
@@ -294,6 +303,6 @@ Real LevelSet::distanceToOppositeSurface(const Vecd &point, const Vecd &normal, 
 std::size_t LevelSet::memoryBytes() const
 {
     return block_state_.capacity() * sizeof(int) + phi_.capacity() * sizeof(StoredReal) +
-           gradient_.capacity() * sizeof(StoredVector);
+           gradient_.capacity() * sizeof(StoredVector) + beside_middle_.capacity();
 }
 } // namespace bodyfit

@@ -24,7 +24,7 @@ class LevelSet
      *  width) is far below the interpolation error, and the band takes half the memory. */
     using StoredReal = float;
     using StoredVector = Eigen::Matrix<float, Dimensions, 1>;
-    static constexpr std::size_t bytes_per_node = sizeof(StoredReal) + sizeof(StoredVector);
+    static constexpr std::size_t bytes_per_node = sizeof(StoredReal) + sizeof(StoredVector) + 1;
 
     /** Samples shape.signedDistance() at the nodes of every block within band_width of the
      *  surface; spacing is the node distance (dx, or dx/2 to resolve thinner features). */
@@ -63,5 +63,6 @@ class LevelSet
     std::vector<int> block_state_; // far_outside, far_inside, or the index of the block's data
     std::vector<StoredReal> phi_;
     std::vector<StoredVector> gradient_;
+    std::vector<char> beside_middle_; // the node's neighbour lies across the middle of a part
 };
 } // namespace bodyfit

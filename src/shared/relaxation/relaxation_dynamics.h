@@ -112,6 +112,16 @@ class SurfaceBounding : public LocalDynamics
         level_set_.probe(positions_[i], phi, normal);
         if (phi < -half_dx_)
             return;
+        // Where the full step lands on phi = -dx/2 the part is thick enough, and that is all.
+        const Vecd full_step_target = positions_[i] - (phi + half_dx_) * normal;
+        Real target_phi;
+        Vecd target_normal;
+        level_set_.probe(full_step_target, target_phi, target_normal);
+        if (std::abs(target_phi + half_dx_) < 0.05 * half_dx_ && target_normal.dot(normal) > -0.5)
+        {
+            positions_[i] = full_step_target;
+            return;
+        }
         const Real depth = targetDepth(level_set_, positions_[i], phi, normal, dx_);
         if (phi + depth <= 0.0)
             return;
@@ -122,8 +132,6 @@ class SurfaceBounding : public LocalDynamics
         for (int attempt = 0; attempt < 3; ++attempt, step *= 0.5)
         {
             const Vecd target = positions_[i] - step * normal;
-            Real target_phi;
-            Vecd target_normal;
             level_set_.probe(target, target_phi, target_normal);
             if (target_phi < phi && target_normal.dot(normal) > -0.5)
             {
