@@ -18,6 +18,7 @@ int main(int argc, char *argv[])
     // Not yet the core issue's minimum spacing (0.7), with 4 dx across the wall (reached: 0.56;
     // std/mean 0.0795 and D_avg 0.0096 hold), nor at the case resolution (0.56; 0.061, 0.0092).
     stent.coarse_bounds.min_spacing = 0.53;
+    stent.coarse_bounds.max_spacing_deviation = 0.085; // a margin over the 0.0795 reached
     stent.bounds.min_spacing = 0.53;
     stent.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // across the axis, through a ring
     return bodyfit::runCadBodyCase(stent, argc, argv);
