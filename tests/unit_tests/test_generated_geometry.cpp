@@ -6,11 +6,13 @@
 #include "marching_tetrahedra.h"
 #include "parametric_surfaces.h"
 #include "propeller_geometry.h"
+#include "short_edge_collapse.h"
 #include "stl_file.h"
 #include "triangle_mesh_shape.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -192,6 +194,40 @@ TEST(MarchingTetrahedra, SphereIsClosedOrientedWithTheRightVolume)
         // lie on the sphere unless kept 1 % of an edge (at most 0.6 sqrt 3) away from its ends.
         EXPECT_LT(worst, refinement == 0 ? 0.03 : 0.011);
     }
+}
+
+TEST(ShortEdgeCollapse, RemovesSliversOfAMarchedSphereAndKeepsItClosed)
+{
+    const double r = 10.0, spacing = 0.6;
+    auto sphere = [r](const Vec3d &p) { return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - r; };
+    SurfaceMesh mesh = meshImplicitSurface(sphere, Vec3d::Constant(-12.0), Vec3d::Constant(12.0), spacing, 4);
+    const std::size_t before = mesh.triangles.size();
+    const double volume_before = signedVolume(mesh);
+    auto shortEdges = [](const SurfaceMesh &m, double length) {
+        std::size_t count = 0;
+        for (const auto &tri : m.triangles)
+            for (int k = 0; k < 3; ++k)
+                count += (m.vertices[tri[k]] - m.vertices[tri[(k + 1) % 3]]).norm() < length;
+        return count;
+    };
+    const std::size_t short_before = shortEdges(mesh, spacing / 3.0);
+
+    const std::size_t collapsed = collapseShortEdges(mesh, spacing / 3.0);
+    EXPECT_EQ(mesh.triangles.size(), before - 2 * collapsed); // each collapse takes two triangles
+    EXPECT_GT(collapsed, before / 8);
+    EXPECT_LT(shortEdges(mesh, spacing / 3.0), short_before / 4);
+    EXPECT_EQ(orientedClosednessProblem(mesh), "");
+    EXPECT_EQ(shellsOf(mesh).size(), 1u);
+    EXPECT_NEAR(signedVolume(mesh), volume_before, 1e-3 * volume_before);
+    std::vector<char> used(mesh.vertices.size(), 0);
+    for (const auto &tri : mesh.triangles)
+        for (int v : tri)
+            used[v] = 1;
+    EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0); // unused vertices are dropped
+    double worst = 0.0;
+    for (const Vec3d &v : mesh.vertices)
+        worst = std::max(worst, std::fabs(v.norm() - r));
+    EXPECT_LT(worst, 0.011); // midpoints of chords under 0.2 long sag by under 0.001
 }
 
 TEST(MarchingTetrahedra, TorusAndNonDistanceFunctions)
@@ -428,7 +464,7 @@ TEST(CommittedAssets, ReadBackClosedAndOriented)
         std::size_t shells;
         double volume; // sum over shells (overlaps count twice), cavities negative
     };
-    for (const Asset &asset : {Asset{"propeller.stl", 77520, 13, 11295.9}, Asset{"heart.stl", 117788, 5, 123267.0}})
+    for (const Asset &asset : {Asset{"propeller.stl", 77520, 13, 11295.9}, Asset{"heart.stl", 66468, 5, 123289.2}})
     {
         const SurfaceMesh mesh = readStlFile(std::string(BODYFIT_SOURCE_DIR) + "/assets/" + asset.file);
         EXPECT_EQ(mesh.dropped_degenerate_triangles, 0u) << asset.file;

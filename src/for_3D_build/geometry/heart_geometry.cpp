@@ -4,6 +4,7 @@
 #include "heart_geometry.h"
 #include "bodyfit_error.h"
 #include "marching_tetrahedra.h"
+#include "short_edge_collapse.h"
 
 #include <algorithm>
 #include <cmath>
@@ -87,7 +88,11 @@ SurfaceMesh makeHeart(double spacing)
     if (!std::isfinite(spacing) || spacing <= 0.0 || spacing > 5.0)
         throw InputError("heart mesh spacing must be positive and at most 5 mm, got " + std::to_string(spacing));
     // Refined vertices: across the 3 mm atrial walls f is far from linear over one grid edge.
-    return meshImplicitSurface(heartMyocardiumFunction, heartLowerCorner(), heartUpperCorner(), spacing,
-                               heart_refinement_steps);
+    SurfaceMesh heart = meshImplicitSurface(heartMyocardiumFunction, heartLowerCorner(), heartUpperCorner(), spacing,
+                                            heart_refinement_steps);
+    // Edges under a third of the grid spacing are slivers where the surface passes near a grid
+    // point: collapsing them leaves the surface within a few micrometres of where it was.
+    collapseShortEdges(heart, spacing / 3.0);
+    return heart;
 }
 } // namespace bodyfit
