@@ -241,8 +241,8 @@ Real TriangleMeshShape::signedDistance(const Vecd &point) const
 
 Real TriangleMeshShape::signedDistanceWithin(const Vecd &point, Real max_distance) const
 {
-    const Real distance = distance_tree_->distanceWithin(point, max_distance);
-    return contains(point) ? -distance : distance;
+    Vecd normal;
+    return signedDistanceAndNormalWithin(point, max_distance, normal);
 }
 
 Real TriangleMeshShape::signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const

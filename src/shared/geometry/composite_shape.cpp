@@ -34,19 +34,13 @@ Real CompositeShape::signedDistance(const Vecd &point) const
     return signedDistanceWithin(point, std::numeric_limits<Real>::max());
 }
 
-// Clamping to +-max_distance commutes with min and max, so the bounded queries combine exactly.
 Real CompositeShape::signedDistanceWithin(const Vecd &point, Real max_distance) const
 {
-    if (added_.empty())
-        throw InputError("composite shape '" + name() + "' has no shape added to it");
-    Real distance = std::numeric_limits<Real>::max();
-    for (const auto &shape : added_)
-        distance = std::min(distance, shape->signedDistanceWithin(point, max_distance));
-    for (const auto &shape : subtracted_)
-        distance = std::max(distance, -shape->signedDistanceWithin(point, max_distance));
-    return distance;
+    Vecd normal;
+    return signedDistanceAndNormalWithin(point, max_distance, normal);
 }
 
+// Clamping to +-max_distance commutes with min and max, so the bounded queries combine exactly.
 // The normal is the one of the shape that decides the distance: the nearest added one, or a
 // subtracted one, turned round, where that one is nearer.
 Real CompositeShape::signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const

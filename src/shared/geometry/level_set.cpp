@@ -82,67 +82,64 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
 
     // Exact signed distance at every node of the band blocks, and the exact normal where the
     // shape knows it.
-    requireMemory(double(band_blocks.size()) * nodes_per_block_ * (bytes_per_node + sizeof(StoredVector)),
+    requireMemory(double(band_blocks.size()) * nodes_per_block_ * bytes_per_node,
                   "the narrow band of the level set of '" + shape.name() + "'");
     phi_.resize(band_blocks.size() * nodes_per_block_);
     gradient_.resize(phi_.size());
-    const Arrayi local_nodes = Arrayi::Constant(block_size);
-    tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
-        const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
-        forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
-            const std::size_t here = slot * nodes_per_block_ + linearCellIndex(l, local_nodes);
-            Vecd normal;
-            phi_[here] = static_cast<StoredReal>(
-                shape.signedDistanceAndNormalWithin(nodePosition(first_node + l), band_width, normal));
-            gradient_[here] = normal.cast<StoredReal>();
-        });
-    });
-    // grad(phi) by central differences (one-sided across the edge of the band): smooth round
-    // edges and corners, where the particles' wall model wants it. But next to the middle of a
-    // part thinner than a few nodes, where a neighbour's nearest surface is the opposite one
-    // (normals more than 100 degrees apart, as in interpolate()), the differences cancel across
-    // it and leave a short vector that points anywhere: there the exact normal stays.
-    std::vector<StoredVector> differences(phi_.size());
     beside_middle_.assign(phi_.size(), 0);
-    tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
-        const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
-        forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
-            const Arrayi node = first_node + l;
-            const std::size_t here = slot * nodes_per_block_ + linearCellIndex(l, local_nodes);
-            const Vecd exact = gradient_[here].cast<Real>();
-            bool beside_middle = false;
-            for (int d = 0; d < Dimensions && exact.squaredNorm() > 0.0; ++d)
-                for (int side = -1; side <= 1; side += 2)
-                {
-                    Real far_phi;
-                    const long other = nodeSlot(node + side * unitOffset(d), far_phi);
-                    beside_middle = beside_middle || (other >= 0 && exact.dot(gradient_[other].cast<Real>()) < opposing_normals);
-                }
-            beside_middle_[here] = beside_middle;
-            if (beside_middle)
-            {
-                differences[here] = gradient_[here];
-                return;
-            }
-            Vecd gradient;
-            for (int d = 0; d < Dimensions; ++d)
+    const Arrayi local_nodes = Arrayi::Constant(block_size);
+    const auto forEachBandNode = [&](const auto &function) {
+        tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
+            const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
+            forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
+                function(first_node + l, slot * nodes_per_block_ + linearCellIndex(l, local_nodes));
+            });
+        });
+    };
+    forEachBandNode([&](const Arrayi &node, std::size_t here) {
+        Vecd normal;
+        phi_[here] = static_cast<StoredReal>(shape.signedDistanceAndNormalWithin(nodePosition(node), band_width, normal));
+        gradient_[here] = normal.cast<StoredReal>();
+    });
+    // Next to the middle of a part thinner than a few nodes, where a neighbour's nearest surface
+    // is the opposite one (normals more than 100 degrees apart, as in interpolate()), differences
+    // of distances cancel across the middle and leave a short vector that points anywhere: there
+    // the exact normal stays.
+    forEachBandNode([&](const Arrayi &node, std::size_t here) {
+        const Vecd exact = gradient_[here].cast<Real>();
+        if (exact.squaredNorm() == 0.0)
+            return;
+        for (int d = 0; d < Dimensions; ++d)
+            for (int side = -1; side <= 1; side += 2)
             {
                 Real far_phi;
-                const long up = nodeSlot(node + unitOffset(d), far_phi);
-                const long down = nodeSlot(node - unitOffset(d), far_phi);
-                if (up >= 0 && down >= 0)
-                    gradient[d] = (phi_[up] - phi_[down]) / (2.0 * spacing_);
-                else if (up >= 0)
-                    gradient[d] = (phi_[up] - phi_[here]) / spacing_;
-                else if (down >= 0)
-                    gradient[d] = (phi_[here] - phi_[down]) / spacing_;
-                else
-                    gradient[d] = 0.0;
+                const long other = nodeSlot(node + side * unitOffset(d), far_phi);
+                if (other >= 0 && exact.dot(gradient_[other].cast<Real>()) < opposing_normals)
+                    beside_middle_[here] = 1;
             }
-            differences[here] = gradient.cast<StoredReal>();
-        });
     });
-    gradient_.swap(differences);
+    // Elsewhere grad(phi) by central differences (one-sided across the edge of the band): smooth
+    // round edges and corners, where the particles' wall model wants it.
+    forEachBandNode([&](const Arrayi &node, std::size_t here) {
+        if (beside_middle_[here])
+            return;
+        Vecd gradient;
+        for (int d = 0; d < Dimensions; ++d)
+        {
+            Real far_phi;
+            const long up = nodeSlot(node + unitOffset(d), far_phi);
+            const long down = nodeSlot(node - unitOffset(d), far_phi);
+            if (up >= 0 && down >= 0)
+                gradient[d] = (phi_[up] - phi_[down]) / (2.0 * spacing_);
+            else if (up >= 0)
+                gradient[d] = (phi_[up] - phi_[here]) / spacing_;
+            else if (down >= 0)
+                gradient[d] = (phi_[here] - phi_[down]) / spacing_;
+            else
+                gradient[d] = 0.0;
+        }
+        gradient_[here] = gradient.cast<StoredReal>();
+    });
 }
 
 long LevelSet::nodeSlot(const Arrayi &node, Real &far_phi) const
