@@ -133,6 +133,23 @@ TEST(BrokenMeshes, TwoOverlappingSpheresAreTheirUnion)
     EXPECT_NEAR(shape.signedDistance(Vecd(-1.2, 0.0, 0.0)), -0.3, 0.01); // away from the seam: exact
 }
 
+TEST(BrokenMeshes, BossStandingOnAPlateHidesThePlateFaceUnderIt)
+{
+    // A plate whose top face is two triangles, and a boss through its middle: no corner of those
+    // triangles is inside the boss, but their middle is, and must not count as surface there.
+    SurfaceMesh mesh = TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(2.0, 2.0, 0.25))->surface();
+    append(mesh, TriangleMeshShape::brick(Vec3d(0.0, 0.0, 0.8), Vec3d(0.5, 0.5, 0.9))->surface());
+    TriangleMeshShape shape("plate and boss", mesh);
+    EXPECT_EQ(shape.repairReport().shells, 2u);
+    // Just above the plate's top (z = 0.25) inside the boss its sides are 0.5 away; just below,
+    // the plate's bottom 0.45.
+    EXPECT_NEAR(shape.signedDistance(Vecd(0.0, 0.0, 0.3)), -0.5, 0.01);
+    EXPECT_NEAR(shape.signedDistance(Vecd(0.0, 0.0, 0.2)), -0.45, 0.01);
+    // On the plate away from the boss the top face is still there.
+    EXPECT_NEAR(shape.signedDistance(Vecd(1.5, 0.0, 0.2)), -0.05, 1e-9);
+    EXPECT_NEAR(shape.signedDistance(Vecd(1.5, 0.0, 0.3)), 0.05, 1e-9);
+}
+
 TEST(BrokenMeshes, SphereInsideASphereIsHollow)
 {
     // Both shells exported facing outward, as many tools do: the inner one is a cavity.

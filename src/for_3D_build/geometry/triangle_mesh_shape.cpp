@@ -113,37 +113,45 @@ struct TriangleMeshShape::Solid
     BoundingBox box;
     VerticalRayContainment rays;
     std::unique_ptr<TriangleTree> winding_tree;
+    std::unique_ptr<TriangleTree> surface_tree; // only where solids overlap: to clip the others
 };
 
 namespace
 {
-/** Splits of a triangle that crosses into another solid: its edges are cut to 1/32, so the
- *  surface of the union is found to a thirty-second of the facet size. */
-constexpr int visible_part_splits = 5;
+/** A triangle piece of one solid is split where another solid's surface may cross it (comes
+ *  nearer its centre than its farthest corner): at least 5 times, so the union's surface is found
+ *  to a thirty-second of a facet, and on while pieces are larger than `finest`, at most 8 times. */
+constexpr int min_visible_part_splits = 5, max_visible_part_splits = 8;
 
-/** Appends to `out` the part of triangle t outside the other solids: t whole if no corner is
- *  hidden, nothing if all are, otherwise its four halves-by-edge in turn; after the last split
- *  a piece goes by its centre. Pieces keep t's orientation. */
-template <class HiddenTest>
-void appendVisiblePart(const std::array<Vec3d, 3> &t, const HiddenTest &hidden, int splits, SurfaceMesh &out)
+/** Appends to `out` the part of triangle t outside the solids `others`, as pieces with t's
+ *  orientation. A piece no other surface crosses is wholly in or out, as its centre is. */
+template <class Solid>
+void appendVisiblePart(const std::array<Vec3d, 3> &t, const std::vector<const Solid *> &others, int splits,
+                       Real finest, SurfaceMesh &out)
 {
-    const int hidden_corners = int(hidden(t[0])) + int(hidden(t[1])) + int(hidden(t[2]));
-    if (hidden_corners == 3 || (hidden_corners > 0 && splits == 0 && hidden((t[0] + t[1] + t[2]) / 3.0)))
-        return;
-    if (hidden_corners == 0 || splits == 0)
+    const Vec3d centre = (t[0] + t[1] + t[2]) / 3.0;
+    const Real radius =
+        std::max({(t[0] - centre).norm(), (t[1] - centre).norm(), (t[2] - centre).norm()});
+    const bool crossed = std::any_of(others.begin(), others.end(), [&](const Solid *o) {
+        return o->surface_tree->distanceWithin(centre, radius) < radius;
+    });
+    const bool finer = splits < max_visible_part_splits && (splits < min_visible_part_splits || radius > finest);
+    if (crossed && finer)
     {
-        const int first = static_cast<int>(out.vertices.size());
-        out.vertices.insert(out.vertices.end(), t.begin(), t.end());
-        out.triangles.push_back({first, first + 1, first + 2});
+        const Vec3d ab = 0.5 * (t[0] + t[1]), bc = 0.5 * (t[1] + t[2]), ca = 0.5 * (t[2] + t[0]);
+        for (const std::array<Vec3d, 3> &piece : {std::array<Vec3d, 3>{t[0], ab, ca}, std::array<Vec3d, 3>{ab, t[1], bc},
+                                                  std::array<Vec3d, 3>{ca, bc, t[2]}, std::array<Vec3d, 3>{ab, bc, ca}})
+            appendVisiblePart(piece, others, splits + 1, finest, out);
         return;
     }
-    const Vec3d ab = 0.5 * (t[0] + t[1]), bc = 0.5 * (t[1] + t[2]), ca = 0.5 * (t[2] + t[0]);
-    appendVisiblePart({t[0], ab, ca}, hidden, splits - 1, out);
-    appendVisiblePart({ab, t[1], bc}, hidden, splits - 1, out);
-    appendVisiblePart({ca, bc, t[2]}, hidden, splits - 1, out);
-    appendVisiblePart({ab, bc, ca}, hidden, splits - 1, out);
+    if (std::any_of(others.begin(), others.end(), [&](const Solid *o) { return o->contains(centre); }))
+        return;
+    const int first = static_cast<int>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), t.begin(), t.end());
+    out.triangles.push_back({first, first + 1, first + 2});
 }
 } // namespace
+
 
 TriangleMeshShape::TriangleMeshShape(const std::string &name, const SurfaceMesh &mesh) : Shape(name)
 {
@@ -153,30 +161,32 @@ TriangleMeshShape::TriangleMeshShape(const std::string &name, const SurfaceMesh 
         box_.add(solid->box);
 
     // The surface of the union: where solids overlap, the part of a triangle inside another solid
-    // is not part of it and must not attract distance queries (a blade's faces inside the hub).
+    // is not part of it and must not attract distance queries (a blade's faces inside the hub, a
+    // plate's face under a boss standing on it).
+    if (solids_.size() > 1)
+        for (auto &solid : solids_)
+            solid->surface_tree = std::make_unique<TriangleTree>(solid->mesh);
+    const Real finest = 1e-3 * (box_.upper - box_.lower).norm();
     for (std::size_t s = 0; s < solids_.size(); ++s)
     {
-        const auto inside_other = [&](const Vec3d &p) {
-            for (std::size_t o = 0; o < solids_.size(); ++o)
-                if (o != s && solids_[o]->contains(p))
-                    return true;
-            return false;
-        };
         const SurfaceMesh &part = solids_[s]->mesh;
         const int offset = static_cast<int>(surface_.vertices.size());
         surface_.vertices.insert(surface_.vertices.end(), part.vertices.begin(), part.vertices.end());
-        std::vector<char> hidden(part.vertices.size(), 0);
-        if (solids_.size() > 1)
-            tbb::parallel_for(std::size_t(0), part.vertices.size(),
-                              [&](std::size_t v) { hidden[v] = inside_other(part.vertices[v]); });
+        std::vector<const Solid *> others;
         for (const auto &tri : part.triangles)
         {
-            const int hidden_corners = hidden[tri[0]] + hidden[tri[1]] + hidden[tri[2]];
-            if (hidden_corners == 0)
+            const std::array<Vec3d, 3> corners{part.vertices[tri[0]], part.vertices[tri[1]], part.vertices[tri[2]]};
+            BoundingBox box;
+            for (const Vec3d &corner : corners)
+                box.add(corner);
+            others.clear();
+            for (std::size_t o = 0; o < solids_.size(); ++o)
+                if (o != s && overlap(box, solids_[o]->box))
+                    others.push_back(solids_[o].get());
+            if (others.empty())
                 surface_.triangles.push_back({tri[0] + offset, tri[1] + offset, tri[2] + offset});
-            else if (hidden_corners < 3)
-                appendVisiblePart({part.vertices[tri[0]], part.vertices[tri[1]], part.vertices[tri[2]]}, inside_other,
-                                  visible_part_splits, surface_);
+            else
+                appendVisiblePart(corners, others, 0, finest, surface_);
         }
     }
     distance_tree_ = std::make_unique<TriangleTree>(surface_);

@@ -103,7 +103,8 @@ class SurfaceBounding : public LocalDynamics
   public:
     explicit SurfaceBounding(SPHBody &body)
         : LocalDynamics(body), positions_(body.particles().positions()),
-          level_set_(body.shape().levelSet()), dx_(body.dx()), half_dx_(0.5 * body.dx()) {}
+          level_set_(body.shape().levelSet()), exact_shape_(body.shape().exactShape()), dx_(body.dx()),
+          half_dx_(0.5 * body.dx()) {}
 
     void update(std::size_t i, Real)
     {
@@ -145,6 +146,8 @@ class SurfaceBounding : public LocalDynamics
             const Vecd target = positions_[i] - (phi + 0.1 * half_dx_) * normal;
             if (level_set_.probeSignedDistance(target) < 0.0)
                 positions_[i] = target;
+            else
+                moveInsideByTheExactShape(positions_[i]);
         }
     }
 
@@ -158,8 +161,30 @@ class SurfaceBounding : public LocalDynamics
     }
 
   private:
+    /** Where the level set cannot see the part at all (a trailing edge thinner than its cells,
+     *  where phi stays positive and the normal runs along the part): just inside the nearest
+     *  point of the exact surface, by as little as keeps it inside. Rare, so the exact query's
+     *  cost does not matter. */
+    void moveInsideByTheExactShape(Vecd &position) const
+    {
+        Vecd outward;
+        const Real distance = exact_shape_.signedDistanceAndNormalWithin(position, dx_, outward);
+        if (distance <= 0.0 || outward.squaredNorm() == 0.0)
+            return;
+        for (Real depth = 0.1 * half_dx_; depth > 1e-4 * half_dx_; depth *= 0.25)
+        {
+            const Vecd target = position - (distance + depth) * outward;
+            if (exact_shape_.contains(target))
+            {
+                position = target;
+                return;
+            }
+        }
+    }
+
     ParticleVariable<Vecd> &positions_;
     const LevelSet &level_set_;
+    const Shape &exact_shape_;
     Real dx_, half_dx_;
 };
 
