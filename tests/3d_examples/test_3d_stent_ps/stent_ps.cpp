@@ -16,7 +16,7 @@ int main(int argc, char *argv[])
     stent.coarse_resolution = 80;      // dx = 0.04 mm: about 72 k, 3 across the wall
     stent.level_set_refinement = 2;
     // Not yet the core issue's spacing bounds (0.08, 0.7) in 200 steps with only 3 dx across wall
-    // and struts (reached: std/mean 0.090, minimum 0.47; 0.068 and 0.60 after 600 steps), nor the
+    // and struts (reached: std/mean 0.090, minimum 0.47; 0.068 and 0.63 after 600 steps), nor the
     // minimum at the case resolution (0.53; std/mean 0.065 and D_avg 0.010 hold there).
     stent.coarse_bounds.max_spacing_deviation = 0.095;
     stent.coarse_bounds.min_spacing = 0.43;
