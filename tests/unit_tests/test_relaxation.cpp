@@ -7,6 +7,8 @@
 #include "triangle_mesh_shape.h"
 
 #include <gtest/gtest.h>
+
+#include <random>
 #include <algorithm>
 #include <fstream>
 
@@ -141,6 +143,27 @@ TEST(Relaxation, SortingByCellKeepsTheConfiguration)
     std::sort(before.begin(), before.end(), less);
     std::sort(sorted_after.begin(), sorted_after.end(), less);
     EXPECT_TRUE(before == sorted_after);
+}
+
+TEST(Relaxation, SurfaceBoundingKeepsParticlesInsideAPlateTheLevelSetCannotSee)
+{
+    // A plate a fifth of dx thick, level set at dx: no node sees its inside, phi is positive or
+    // barely negative everywhere, and bounding must fall back on the exact shape.
+    const Real dx = 1.0, half_thickness = 0.1;
+    SPHSystem system(BoundingBox(Vecd::Constant(-6.0), Vecd::Constant(6.0)), dx);
+    auto plate = TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(4.0, 4.0, half_thickness), 4);
+    SPHBody body(system, "thin plate", std::make_shared<LevelSetShape>(plate, dx, 1));
+    BaseParticles &particles = body.particles();
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<Real> across(-2.0, 2.0), height(-0.3, 0.3);
+    particles.resize(200);
+    for (Vecd &p : particles.positions())
+        p = Vecd(across(random), across(random), height(random));
+    SimpleDynamics<SurfaceBounding> bounding(body);
+    for (int sweep = 0; sweep < 3; ++sweep)
+        bounding.exec();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        EXPECT_TRUE(plate->contains(particles.positions()[i])) << i << ": " << particles.positions()[i].transpose();
 }
 
 TEST(Relaxation, SurfaceBoundingKeepsParticlesInsideAPlateThinnerThanDx)

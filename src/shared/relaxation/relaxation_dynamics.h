@@ -137,6 +137,10 @@ class SurfaceBounding : public LocalDynamics
             if (target_phi < phi && target_normal.dot(normal) > -0.5)
             {
                 positions_[i] = target;
+                // Barely inside by the level set: a part too thin for it to resolve, whose
+                // middle by the level set need not be inside the exact shape.
+                if (target_phi > -0.1 * half_dx_ && !exact_shape_.contains(target))
+                    moveInsideByTheExactShape(positions_[i]);
                 return;
             }
         }
@@ -149,6 +153,8 @@ class SurfaceBounding : public LocalDynamics
             else
                 moveInsideByTheExactShape(positions_[i]);
         }
+        else if (phi > -0.1 * half_dx_ && !exact_shape_.contains(positions_[i]))
+            moveInsideByTheExactShape(positions_[i]);
     }
 
     /** How deep below the surface bounding puts a particle at `point` (with its phi and normal):
@@ -161,8 +167,8 @@ class SurfaceBounding : public LocalDynamics
     }
 
   private:
-    /** Where the level set cannot see the part at all (a trailing edge thinner than its cells,
-     *  where phi stays positive and the normal runs along the part): just inside the nearest
+    /** Where the level set cannot see the part (a trailing edge thinner than its cells, where
+     *  phi stays near or above zero and the normal runs along the part): just inside the nearest
      *  point of the exact surface, by as little as keeps it inside. Rare, so the exact query's
      *  cost does not matter. */
     void moveInsideByTheExactShape(Vecd &position) const
