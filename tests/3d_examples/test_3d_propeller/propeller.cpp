@@ -18,7 +18,7 @@ int main(int argc, char *argv[])
     // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution): the core
     // issue's spacing deviation (0.08) holds (0.073; 0.061 at the case resolution), but not its
     // D_avg (0.035; 0.037), which counts the particles in the middle of 2-dx-thick blade parts,
-    // within dx of both sides, nor its minimum spacing (0.38; 0.41), which a few particles
+    // within dx of both sides, nor its minimum spacing (0.42; 0.41), which a few particles
     // jittering in the thinnest parts set. The pair removal keeps it above 0.3 at every tenth
     // step, the last included, so the check's 0.35 is the relaxation's, not the removal's.
     propeller.coarse_bounds.max_surface_distance = 0.045;
