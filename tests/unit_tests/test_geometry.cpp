@@ -194,6 +194,27 @@ TEST(LevelSet, ResolvesBothSidesOfAPlateThinnerThanTwoDx)
     }
 }
 
+TEST(LevelSet, ResolvesBothSidesOfAPlateWhoseFacesLieOnNodes)
+{
+    // The level-set nodes start a whole number of spacings below the box, so the faces of an
+    // axis-aligned plate pass through nodes. There the shape's normal is the face's, not the
+    // direction to the nearest point, which is noise: without it the nodes beside the middle of
+    // the plate went unflagged and phi was blurred across it.
+    const Real dx = 0.1, half_thickness = 0.075;
+    LevelSetShape plate(TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(1.0, 1.0, half_thickness), 1), dx, 1);
+    Vecd normal;
+    EXPECT_NEAR(plate.exactShape().signedDistanceAndNormalWithin(Vecd(0.3, 0.2, -half_thickness), dx, normal), 0.0, 1e-12);
+    EXPECT_NEAR(normal.z(), -1.0, 1e-12);
+    for (Real depth = 0.005; depth < half_thickness; depth += 0.01)
+        for (Real side : {-1.0, 1.0})
+        {
+            Real phi;
+            plate.levelSet().probe(Vecd(0.011, 0.03, side * (half_thickness - depth)), phi, normal);
+            EXPECT_NEAR(phi, -depth, 0.02 * dx) << "depth " << depth << " side " << side;
+            EXPECT_GT(normal.z() * side, 0.99) << "depth " << depth << " side " << side;
+        }
+}
+
 TEST(SurfaceMeshFile, ReadsObjThroughSimbodyAndRejectsUnknownFormats)
 {
     const std::string path = std::string(BODYFIT_TEST_DATA_DIR) + "/cube.obj";

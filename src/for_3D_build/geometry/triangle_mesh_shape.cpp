@@ -258,13 +258,17 @@ Real TriangleMeshShape::signedDistanceWithin(const Vecd &point, Real max_distanc
 Real TriangleMeshShape::signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const
 {
     Vec3d closest;
-    const Real distance = distance_tree_->closestPointWithin(point, max_distance, closest);
+    int triangle;
+    const Real distance = distance_tree_->closestPointWithin(point, max_distance, closest, &triangle);
     const bool inside = contains(point);
     normal.setZero();
-    // On the surface, to rounding, the direction to the nearest point is noise.
+    // On the surface, to rounding, the direction to the nearest point is noise: there the
+    // nearest triangle's own normal (a point of a flat face often lies on level-set nodes).
     const Real on_surface = 1e-9 * (box_.upper - box_.lower).norm();
     if (distance > on_surface && distance < max_distance)
         normal = (inside ? closest - point : point - closest) / distance;
+    else if (triangle >= 0)
+        normal = distance_tree_->triangleNormal(triangle);
     return inside ? -distance : distance;
 }
 

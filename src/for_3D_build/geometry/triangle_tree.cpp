@@ -232,9 +232,19 @@ Real TriangleTree::distanceWithin(const Vec3d &p, Real max_distance) const
     return closestPointWithin(p, max_distance, closest);
 }
 
-Real TriangleTree::closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &closest) const
+Vec3d TriangleTree::triangleNormal(int triangle) const
+{
+    const auto &tri = mesh_.triangles[triangle];
+    const Vec3d n = (mesh_.vertices[tri[1]] - mesh_.vertices[tri[0]]).cross(mesh_.vertices[tri[2]] - mesh_.vertices[tri[0]]);
+    const Real norm = n.norm();
+    return norm > 0.0 ? Vec3d(n / norm) : Vec3d(Vec3d::Zero());
+}
+
+Real TriangleTree::closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &closest, int *triangle) const
 {
     closest = p;
+    if (triangle)
+        *triangle = -1;
     if (nodes_.empty())
         return max_distance;
     // The root box bounds every triangle, so nothing is farther than its farthest corner.
@@ -262,6 +272,8 @@ Real TriangleTree::closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &
                 {
                     best_squared = squared;
                     closest = q;
+                    if (triangle)
+                        *triangle = triangle_order_[k];
                 }
             }
             continue;

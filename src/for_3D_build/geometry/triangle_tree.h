@@ -27,8 +27,10 @@ class TriangleTree
     /** Distance from p to the nearest triangle, or max_distance if none is nearer. */
     Real distanceWithin(const Vec3d &p, Real max_distance) const;
     /** The same, and the nearest surface point; `closest` is p itself when nothing is nearer
-     *  than max_distance. */
-    Real closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &closest) const;
+     *  than max_distance. `triangle`, if given, gets the nearest triangle's index (-1 if none). */
+    Real closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &closest, int *triangle = nullptr) const;
+    /** Unit normal of a triangle by its vertex order (zero if degenerate). */
+    Vec3d triangleNormal(int triangle) const;
     /** Generalized winding number at p: 1 inside an outward closed surface, 0 outside. */
     Real windingNumber(const Vec3d &p) const;
     /** Distance along the ray origin + t direction (direction of unit length) to the first

@@ -55,15 +55,6 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
     // Which blocks the surface passes near: one exact distance at each block centre.
     const std::size_t total_blocks = numberOfCells(number_of_blocks_);
     block_state_.assign(total_blocks, far_outside);
-    auto blockIndex = [&](std::size_t linear) {
-        Arrayi b;
-        for (int d = Dimensions - 1; d >= 0; --d)
-        {
-            b[d] = static_cast<int>(linear % number_of_blocks_[d]);
-            linear /= number_of_blocks_[d];
-        }
-        return b;
-    };
     std::vector<char> near(total_blocks, 0);
     tbb::parallel_for(std::size_t(0), total_blocks, [&](std::size_t n) {
         const Vecd centre = origin_ + (blockIndex(n).cast<Real>() + 0.5).matrix() * block_length;
@@ -72,7 +63,7 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
         if (!near[n])
             block_state_[n] = distance < 0.0 ? far_inside : far_outside;
     });
-    std::vector<std::size_t> band_blocks;
+    std::vector<std::size_t> &band_blocks = stored_blocks_;
     for (std::size_t n = 0; n < total_blocks; ++n)
         if (near[n])
         {
@@ -140,6 +131,74 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
         }
         gradient_[here] = gradient.cast<StoredReal>();
     });
+}
+
+Arrayi LevelSet::blockIndex(std::size_t linear) const
+{
+    Arrayi b;
+    for (int d = Dimensions - 1; d >= 0; --d)
+    {
+        b[d] = static_cast<int>(linear % number_of_blocks_[d]);
+        linear /= number_of_blocks_[d];
+    }
+    return b;
+}
+
+Arrayi LevelSet::firstNodeOfStoredBlock(std::size_t block) const
+{
+    return blockIndex(stored_blocks_[block]) * block_size;
+}
+
+Real LevelSet::nodeSignedDistance(const Arrayi &node) const
+{
+    Real far_phi;
+    const long slot = nodeSlot(node, far_phi);
+    return slot >= 0 ? Real(phi_[slot]) : far_phi;
+}
+
+Vecd LevelSet::nodeNormal(std::size_t slot) const
+{
+    const Vecd gradient = gradient_[slot].cast<Real>();
+    const Real norm = gradient.norm();
+    return norm > 0.0 ? Vecd(gradient / norm) : Vecd(Vecd::Zero());
+}
+
+bool LevelSet::stencil(const Vecd &point, Stencil &stencil) const
+{
+    const Vecd scaled = (point - origin_) / spacing_;
+    Arrayi cell;
+    Vecd weight;
+    for (int d = 0; d < Dimensions; ++d)
+    {
+        const Real floor_value = std::floor(scaled[d]);
+        if (!(floor_value >= 0.0) || floor_value >= Real(number_of_blocks_[d] * block_size - 1))
+            return false;
+        cell[d] = static_cast<int>(floor_value);
+        weight[d] = scaled[d] - floor_value;
+    }
+    bool beside_middle = false;
+    for (int corner = 0; corner < Stencil::corners; ++corner)
+    {
+        Arrayi node = cell;
+        Real w = 1.0;
+        for (int d = 0; d < Dimensions; ++d)
+        {
+            const int bit = (corner >> d) & 1;
+            node[d] += bit;
+            w *= bit ? weight[d] : 1.0 - weight[d];
+        }
+        Real far_phi;
+        stencil.slot[corner] = nodeSlot(node, far_phi);
+        stencil.weight[corner] = w;
+        beside_middle = beside_middle || (stencil.slot[corner] >= 0 && beside_middle_[stencil.slot[corner]]);
+    }
+    stencil.across_middle = false;
+    if (beside_middle)
+        for (int c = 0; c < Stencil::corners && !stencil.across_middle; ++c)
+            for (int k = c + 1; k < Stencil::corners && !stencil.across_middle; ++k)
+                stencil.across_middle = stencil.slot[c] >= 0 && stencil.slot[k] >= 0 &&
+                                        gradient_[stencil.slot[c]].dot(gradient_[stencil.slot[k]]) < opposing_normals;
+    return true;
 }
 
 long LevelSet::nodeSlot(const Arrayi &node, Real &far_phi) const
@@ -299,7 +358,8 @@ Real LevelSet::distanceToOppositeSurface(const Vecd &point, const Vecd &normal, 
 
 std::size_t LevelSet::memoryBytes() const
 {
-    return block_state_.capacity() * sizeof(int) + phi_.capacity() * sizeof(StoredReal) +
+    return block_state_.capacity() * sizeof(int) + stored_blocks_.capacity() * sizeof(std::size_t) +
+           phi_.capacity() * sizeof(StoredReal) +
            gradient_.capacity() * sizeof(StoredVector) + beside_middle_.capacity();
 }
 } // namespace bodyfit

@@ -45,14 +45,35 @@ class LevelSet
     std::size_t numberOfBandBlocks() const { return phi_.size() / nodes_per_block_; }
     std::size_t memoryBytes() const;
 
+    // Fields of one value per stored node, kept by other classes (see WallShapeCorrection).
+    std::size_t numberOfStoredNodes() const { return phi_.size(); }
+    /** Index of the first node of the stored block in data slot `block`. */
+    Arrayi firstNodeOfStoredBlock(std::size_t block) const;
+    /** Data slot of a node, or -1 with phi set to the far value when its block holds none. */
+    long nodeSlot(const Arrayi &node, Real &far_phi) const;
+    /** phi at a node: its stored value, or the far value beyond the band. */
+    Real nodeSignedDistance(const Arrayi &node) const;
+    /** Unit normal at a stored node (zero where undefined). */
+    Vecd nodeNormal(std::size_t slot) const;
+    Vecd nodePosition(const Arrayi &node) const { return origin_ + node.cast<Real>().matrix() * spacing_; }
+    /** The nodes and multilinear weights that interpolate at a point, for per-node fields. */
+    struct Stencil
+    {
+        static constexpr int corners = 1 << Dimensions;
+        long slot[corners];   // -1 where the node is not stored
+        Real weight[corners];
+        bool across_middle;   // the cell holds the middle of a thin part: corners' normals oppose
+    };
+    /** False outside the mesh. */
+    bool stencil(const Vecd &point, Stencil &stencil) const;
+    Real storedSignedDistance(std::size_t slot) const { return phi_[slot]; }
+
   private:
     static constexpr int far_outside = -1;
     static constexpr int far_inside = -2;
 
-    Vecd nodePosition(const Arrayi &node) const { return origin_ + node.cast<Real>().matrix() * spacing_; }
-    /** Data slot of a node, or -1 with phi set to the far value when its block holds none. */
-    long nodeSlot(const Arrayi &node, Real &far_phi) const;
     void interpolate(const Vecd &point, Real *phi, Vecd *gradient) const;
+    Arrayi blockIndex(std::size_t linear) const;
 
     Vecd origin_;
     Real spacing_;
@@ -61,6 +82,7 @@ class LevelSet
     Arrayi number_of_blocks_;
     int nodes_per_block_;
     std::vector<int> block_state_; // far_outside, far_inside, or the index of the block's data
+    std::vector<std::size_t> stored_blocks_; // linear block index of each data slot
     std::vector<StoredReal> phi_;
     std::vector<StoredVector> gradient_;
     std::vector<char> beside_middle_; // the node's neighbour lies across the middle of a part

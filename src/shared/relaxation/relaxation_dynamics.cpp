@@ -1,15 +1,9 @@
 #include "relaxation_dynamics.h"
-#include "kernel_plane_integral.h"
 
 #include <cmath>
 
 namespace bodyfit
 {
-namespace
-{
-constexpr int plane_integral_samples = 256;
-}
-
 RelaxationAcceleration::RelaxationAcceleration(InnerRelation &inner, bool level_set_correction)
     : LocalDynamics(inner.body()), inner_(inner), kernel_(inner.body().kernel()),
       level_set_(inner.body().shape().levelSet()), level_set_correction_(level_set_correction),
@@ -19,17 +13,8 @@ RelaxationAcceleration::RelaxationAcceleration(InnerRelation &inner, bool level_
       acceleration_(particles_.registerVariable<Vecd>("Acceleration", Vecd::Zero())),
       phi_(particles_.registerVariable<Real>("Phi", 0.0))
 {
-    plane_integral_table_.resize(plane_integral_samples + 1);
-    for (int n = 0; n <= plane_integral_samples; ++n)
-        plane_integral_table_[n] = kernelIntegralOverPlane(kernel_, cutoff_ * n / plane_integral_samples);
-}
-
-Real RelaxationAcceleration::planeIntegral(Real phi) const
-{
-    const Real x = std::min(std::abs(phi) / cutoff_, 1.0) * plane_integral_samples;
-    const int n = std::min(static_cast<int>(x), plane_integral_samples - 1);
-    const Real t = x - n;
-    return (1.0 - t) * plane_integral_table_[n] + t * plane_integral_table_[n + 1];
+    if (level_set_correction_)
+        missing_neighbours_.emplace(level_set_, kernel_, dx_);
 }
 
 Real RelaxationTimeStep::outputResult(Real max_squared_acceleration) const

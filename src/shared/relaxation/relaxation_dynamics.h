@@ -7,15 +7,18 @@
 
 #include "inner_relation.h"
 #include "particle_dynamics.h"
+#include "missing_neighbour_integral.h"
 
+#include <optional>
 #include <vector>
 
 namespace bodyfit
 {
 /** Kernel-gradient sum S_i = sum_j V_j grad_i W_ij ("KernelGradientSum"), phi at the particle
  *  ("Phi") and a_i = -2 (S_i + C_i) ("Acceleration"). With level-set correction, C_i stands for the
- *  missing neighbours beyond the surface, treated as a flat wall at phi = 0: C_i = F'(phi_i) N_i
- *  with F' the kernel's integral over that plane. Without it C_i = 0, as in Eq. 4. */
+ *  missing neighbours beyond the surface: the integral of grad W over the outside, F(phi_i) N_i
+ *  for a flat wall, with F the kernel's integral over the plane (see MissingNeighbourIntegral).
+ *  Without it C_i = 0, as in Eq. 4. */
 class RelaxationAcceleration : public LocalDynamics
 {
   public:
@@ -34,27 +37,17 @@ class RelaxationAcceleration : public LocalDynamics
         level_set_.probe(positions_[i], phi, normal);
         phi_[i] = phi;
         if (level_set_correction_ && phi > -cutoff_)
-        {
-            // The near wall, and in a part thinner than two cut-offs the opposite wall as well,
-            // whose missing neighbours push the other way; not where the part is thinner than the
-            // level set resolves (a sharp edge), where that would let particles out.
-            sum += planeIntegral(phi) * normal;
-            const Real opposite = level_set_.distanceToOppositeSurface(positions_[i], normal, cutoff_ - phi);
-            if (opposite < cutoff_ && opposite - phi >= dx_)
-                sum -= planeIntegral(opposite) * normal;
-        }
+            sum += missing_neighbours_->at(positions_[i], phi, normal);
         acceleration_[i] = -2.0 * sum;
     }
 
   private:
-    Real planeIntegral(Real phi) const;
-
     InnerRelation &inner_;
     const WendlandC2Kernel &kernel_;
     const LevelSet &level_set_;
     bool level_set_correction_;
     Real cutoff_, dx_;
-    std::vector<Real> plane_integral_table_; // F'(|phi|) at equal steps over [0, cutoff]
+    std::optional<MissingNeighbourIntegral> missing_neighbours_; // with the level-set correction only
     const ParticleVariable<Vecd> &positions_;
     const ParticleVariable<Real> &volumes_;
     ParticleVariable<Vecd> &kernel_gradient_sum_;

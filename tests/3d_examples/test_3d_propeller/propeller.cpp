@@ -15,14 +15,10 @@ int main(int argc, char *argv[])
     propeller.resolution = 300;              // dx = 0.33: about 300 k particles
     propeller.coarse_resolution = 200;       // dx = 0.5: about 86 k
     propeller.level_set_refinement = 2;
-    // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution): the core
-    // issue's spacing deviation (0.08) holds (0.073; 0.061 at the case resolution), but not its
-    // D_avg (0.035; 0.037), which counts the particles in the middle of 2-dx-thick blade parts,
-    // within dx of both sides, nor its minimum spacing (0.42; 0.41), which a few particles
-    // jittering in the thinnest parts set. The pair removal keeps it above 0.3 at every tenth
-    // step, the last included, so the check's 0.35 is the relaxation's, not the removal's.
-    propeller.coarse_bounds.max_surface_distance = 0.045;
-    propeller.coarse_bounds.min_spacing = 0.35;
+    // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution). The core
+    // issue's D_avg (0.02) and spacing deviation (0.08) hold (0.019, 0.075), not yet its minimum
+    // spacing (0.59), which a few particles in the thinnest parts set.
+    propeller.coarse_bounds.min_spacing = 0.55;
     propeller.bounds.max_surface_distance = 0.045;
     propeller.bounds.min_spacing = 0.35;
     propeller.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // through the hub and the blades' mid-span

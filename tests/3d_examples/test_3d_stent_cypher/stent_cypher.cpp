@@ -15,10 +15,9 @@ int main(int argc, char *argv[])
     stent.resolution = 150;            // dx = 0.02 mm: about 300 k particles, 7 across the wall
     stent.coarse_resolution = 86;      // dx = 0.035 mm: about 57 k, 4 across the wall
     stent.level_set_refinement = 2;
-    // Not yet the core issue's minimum spacing (0.7), with 4 dx across the wall (reached: 0.56;
-    // std/mean 0.0795 and D_avg 0.0096 hold), nor at the case resolution (0.56; 0.061, 0.0092).
-    stent.coarse_bounds.min_spacing = 0.53;
-    stent.coarse_bounds.max_spacing_deviation = 0.085; // a margin over the 0.0795 reached
+    // With 4 dx across the wall, the core issue's D_avg and spacing deviation hold (0.0077,
+    // 0.059), not yet its minimum spacing (0.64).
+    stent.coarse_bounds.min_spacing = 0.6;
     stent.bounds.min_spacing = 0.53;
     stent.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // across the axis, through a ring
     return bodyfit::runCadBodyCase(stent, argc, argv);

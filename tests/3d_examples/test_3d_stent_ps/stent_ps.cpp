@@ -15,11 +15,9 @@ int main(int argc, char *argv[])
     stent.resolution = 128;            // dx = 0.025 mm: about 300 k particles, 4.8 across the wall
     stent.coarse_resolution = 80;      // dx = 0.04 mm: about 72 k, 3 across the wall
     stent.level_set_refinement = 2;
-    // Not yet the core issue's spacing bounds (0.08, 0.7) in 200 steps with only 3 dx across wall
-    // and struts (reached: std/mean 0.090, minimum 0.47; 0.068 and 0.63 after 600 steps), nor the
-    // minimum at the case resolution (0.53; std/mean 0.065 and D_avg 0.010 hold there).
-    stent.coarse_bounds.max_spacing_deviation = 0.095;
-    stent.coarse_bounds.min_spacing = 0.43;
+    // With 3 dx across wall and struts, the core issue's D_avg and spacing deviation hold in 200
+    // steps (0.0062, 0.079), not yet its minimum spacing (0.52).
+    stent.coarse_bounds.min_spacing = 0.5;
     stent.bounds.min_spacing = 0.5;
     stent.slice = bodyfit::SlicePlane{2, 7.64, 0.5}; // across the axis, through the end band
     return bodyfit::runCadBodyCase(stent, argc, argv);
