@@ -53,6 +53,36 @@ TEST(Relaxation, KernelGradientSumVanishesInsideAPerfectLattice)
     EXPECT_EQ(d.particles_outside, 0u);
 }
 
+TEST(Relaxation, StableTimeStepTakesADisplacedLatticeParticlePartWayBack)
+{
+    // One particle in the middle of a lattice, displaced by a tenth of dx: the force on it is
+    // -K delta with the stiffness stableTimeStep assumes, and a step at that dt takes it 30 %
+    // of the way back, not past its place.
+    const Real dx = 0.5;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    SPHBody body(system, "sphere", sphereLevelSet(5.0, dx));
+    generateLatticeParticles(body);
+    auto &positions = body.particles().positions();
+    std::size_t centre = 0;
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        if (positions[i].norm() < positions[centre].norm())
+            centre = i;
+    const Vecd delta(0.1 * dx, 0.0, 0.0);
+    const Vecd home = positions[centre];
+    positions[centre] += delta;
+    InnerRelation inner(body);
+    inner.update();
+    InteractionDynamics<RelaxationAcceleration> acceleration(inner, true);
+    acceleration.exec();
+    const Vecd a = body.particles().getVariable<Vecd>("Acceleration")[centre];
+    const Real dt = RelaxationTimeStep::stableTimeStep(body.kernel(), dx);
+    const Real stiffness = 0.6 / (dt * dt); // dt^2 K / 2 = 0.3
+    EXPECT_NEAR(a.x(), -stiffness * delta.x(), 0.05 * stiffness * delta.x());
+    EXPECT_LT(std::abs(a.y()) + std::abs(a.z()), 1e-9 * std::abs(a.x()));
+    const Vecd after = positions[centre] + 0.5 * dt * dt * a;
+    EXPECT_NEAR((after - home).x(), 0.7 * delta.x(), 0.05 * delta.x());
+}
+
 TEST(Relaxation, LatticeFillsTheSphereWithTheExpectedCount)
 {
     const Real dx = 0.5, radius = 5.0;

@@ -9,6 +9,7 @@
 #include "particle_dynamics.h"
 #include "missing_neighbour_integral.h"
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -36,6 +37,7 @@ class RelaxationAcceleration : public LocalDynamics
         Vecd normal;
         level_set_.probe(positions_[i], phi, normal);
         phi_[i] = phi;
+        normal_[i] = normal;
         if (level_set_correction_ && phi > -cutoff_)
             sum += missing_neighbours_->at(positions_[i], phi, normal);
         acceleration_[i] = -2.0 * sum;
@@ -53,37 +55,85 @@ class RelaxationAcceleration : public LocalDynamics
     ParticleVariable<Vecd> &kernel_gradient_sum_;
     ParticleVariable<Vecd> &acceleration_;
     ParticleVariable<Real> &phi_;
+    ParticleVariable<Vecd> &normal_;
 };
 
-/** dt = 0.25 sqrt(h / max|a|): no particle moves more than h/32 in a step. */
+/** A particle that surface bounding holds (on phi = -dx/2, or in the middle of a part thinner
+ *  than dx) and that is pushed outwards moves only along the surface: bounding takes the outward
+ *  part of its step back. That part is the surface layer's pressure against the wall. */
+struct HeldBySurface
+{
+    Real phi_limit; // held at or above this phi: -dx/2, less the 5 % that bounding's full step may miss by
+
+    explicit HeldBySurface(Real dx) : phi_limit(-0.53 * dx) {}
+    /** The outward component of a along the normal, if the particle is held; else 0. */
+    Real outward(const Vecd &a, Real phi, const Vecd &normal) const
+    {
+        return phi >= phi_limit ? std::max(a.dot(normal), Real(0)) : 0.0;
+    }
+};
+
+/** dt = 0.25 sqrt(h / max|a|) (Eq. 6), so that no particle moves more than h/32 in a step, with
+ *  |a| the acceleration that moves a particle: without the outward push on the particles that
+ *  bounding holds. That push is the largest acceleration there is, on the surface layer, and
+ *  would otherwise set a step on which the other particles barely move (in a stent, the median
+ *  particle 1/70 as far as the step allows). Without that push to hold it down, Eq. 6 would let
+ *  dt grow as the particles settle until the relaxation overshoots, so dt is also kept below
+ *  the stable step of an evenly spaced lattice (stableTimeStep). */
 class RelaxationTimeStep : public LocalDynamics
 {
   public:
     using Operation = ReduceMax;
     explicit RelaxationTimeStep(SPHBody &body)
         : LocalDynamics(body), acceleration_(body.particles().getVariable<Vecd>("Acceleration")),
-          h_(body.kernel().smoothingLength()) {}
+          phi_(body.particles().getVariable<Real>("Phi")), normal_(body.particles().getVariable<Vecd>("Normal")),
+          held_(body.dx()), h_(body.kernel().smoothingLength()), stable_dt_(stableTimeStep(body.kernel(), body.dx())) {}
 
-    Real reduce(std::size_t i, Real) const { return acceleration_[i].squaredNorm(); }
+    /** The step beyond which relaxation would overshoot: a fraction of sqrt(2 / K), K being the
+     *  stiffness a_i = -K delta of a particle displaced by delta in an evenly spaced lattice. */
+    static Real stableTimeStep(const WendlandC2Kernel &kernel, Real dx);
+
+    Real reduce(std::size_t i, Real) const
+    {
+        const Real outward = held_.outward(acceleration_[i], phi_[i], normal_[i]);
+        return (acceleration_[i] - outward * normal_[i]).squaredNorm();
+    }
     Real outputResult(Real max_squared_acceleration) const;
 
   private:
     const ParticleVariable<Vecd> &acceleration_;
+    const ParticleVariable<Real> &phi_;
+    const ParticleVariable<Vecd> &normal_;
+    HeldBySurface held_;
     Real h_;
+    Real stable_dt_;
 };
 
+/** r += a dt^2 / 2 (Eq. 5); the outward step of a held particle, which bounding takes back,
+ *  no longer than h/32, the longest any other particle takes. */
 class PositionUpdate : public LocalDynamics
 {
   public:
     explicit PositionUpdate(SPHBody &body)
         : LocalDynamics(body), positions_(body.particles().positions()),
-          acceleration_(body.particles().getVariable<Vecd>("Acceleration")) {}
+          acceleration_(body.particles().getVariable<Vecd>("Acceleration")),
+          phi_(body.particles().getVariable<Real>("Phi")), normal_(body.particles().getVariable<Vecd>("Normal")),
+          held_(body.dx()), longest_step_(body.kernel().smoothingLength() / 32.0) {}
 
-    void update(std::size_t i, Real dt) { positions_[i] += 0.5 * dt * dt * acceleration_[i]; }
+    void update(std::size_t i, Real dt)
+    {
+        const Real outward = held_.outward(acceleration_[i], phi_[i], normal_[i]);
+        const Vecd moving = acceleration_[i] - outward * normal_[i];
+        positions_[i] += 0.5 * dt * dt * moving + std::min(0.5 * dt * dt * outward, longest_step_) * normal_[i];
+    }
 
   private:
     ParticleVariable<Vecd> &positions_;
     const ParticleVariable<Vecd> &acceleration_;
+    const ParticleVariable<Real> &phi_;
+    const ParticleVariable<Vecd> &normal_;
+    HeldBySurface held_;
+    Real longest_step_;
 };
 
 /** Puts every particle that strays beyond phi = -dx/2 back onto that surface along the normal

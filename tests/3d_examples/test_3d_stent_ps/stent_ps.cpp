@@ -16,8 +16,9 @@ int main(int argc, char *argv[])
     stent.coarse_resolution = 80;      // dx = 0.04 mm: about 72 k, 3 across the wall
     stent.level_set_refinement = 2;
     // With 3 dx across wall and struts, the core issue's D_avg and spacing deviation hold in 200
-    // steps (0.0062, 0.079), not yet its minimum spacing (0.52).
-    stent.coarse_bounds.min_spacing = 0.5;
+    // steps (0.0044, 0.063), not yet its minimum spacing (0.62), set by pairs across the middle of
+    // walls under 3 dx thick.
+    stent.coarse_bounds.min_spacing = 0.58;
     stent.bounds.min_spacing = 0.5;
     stent.slice = bodyfit::SlicePlane{2, 7.64, 0.5}; // across the axis, through the end band
     return bodyfit::runCadBodyCase(stent, argc, argv);
