@@ -1,7 +1,8 @@
 /**
  * Benchmark (not a test): level-set construction and relaxation on the paper's complex geometries
  * at their case resolutions. Prints, per geometry: reading and repair time, level-set build time
- * and memory (band blocks only), particle count and particle-steps per second with 2 threads.
+ * and memory (band blocks only), the missing-neighbour integral's set-up time and memory, particle
+ * count and particle-steps per second with 2 threads.
  *   bench_cad_geometry --geometry heart|stent_ps [--steps N]
  */
 #include "bodyfit.h"
@@ -56,7 +57,8 @@ try
     const double generation_seconds = timer.lap();
     InnerRelation inner(body);
     RelaxationStep relaxation(inner);
-    timer.lap();
+    const double integral_seconds = timer.lap();
+    const MissingNeighbourIntegral *integral = relaxation.acceleration().missingNeighbours();
     for (int step = 0; step < run.steps; ++step)
         relaxation.exec();
     const double relaxation_seconds = timer.lap();
@@ -68,6 +70,8 @@ try
     std::printf("  level set                     %10.3f s, %.1f MB (%zu of %zu blocks in the band)\n", level_set_seconds,
                 level_set->levelSet().memoryBytes() / 1e6, level_set->levelSet().numberOfBandBlocks(),
                 level_set->levelSet().numberOfBlocks());
+    std::printf("  missing-neighbour integral    %10.3f s, %.1f MB (quadrature spacing dx/%.0f)\n", integral_seconds,
+                integral ? integral->memoryBytes() / 1e6 : 0.0, integral ? g.dx / integral->quadratureSpacing() : 0.0);
     std::printf("  particle generation           %10.3f s, %.0f particles\n", generation_seconds, particles);
     std::printf("  relaxation, %d steps          %10.3f s, %.3g particle-steps per second (%d threads)\n", run.steps,
                 relaxation_seconds, particles * run.steps / relaxation_seconds, system.threads());

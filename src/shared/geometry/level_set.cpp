@@ -11,14 +11,6 @@ namespace bodyfit
 {
 namespace
 {
-int nodesPerBlock()
-{
-    int n = 1;
-    for (int d = 0; d < Dimensions; ++d)
-        n *= LevelSet::block_size;
-    return n;
-}
-
 /** Normals more than 100 degrees apart belong to opposite sides of a part, not to one edge. */
 constexpr Real opposing_normals = -0.17;
 
@@ -31,7 +23,7 @@ Arrayi unitOffset(int axis)
 } // namespace
 
 LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
-    : spacing_(spacing), band_width_(band_width), nodes_per_block_(nodesPerBlock())
+    : spacing_(spacing), band_width_(band_width)
 {
     if (!(spacing > 0.0) || !std::isfinite(spacing))
         throw InputError("level-set spacing must be a positive finite number");
@@ -73,9 +65,9 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
 
     // Exact signed distance at every node of the band blocks, and the exact normal where the
     // shape knows it.
-    requireMemory(double(band_blocks.size()) * nodes_per_block_ * bytes_per_node,
+    requireMemory(double(band_blocks.size()) * nodes_per_block * bytes_per_node,
                   "the narrow band of the level set of '" + shape.name() + "'");
-    phi_.resize(band_blocks.size() * nodes_per_block_);
+    phi_.resize(band_blocks.size() * nodes_per_block);
     gradient_.resize(phi_.size());
     beside_middle_.assign(phi_.size(), 0);
     const Arrayi local_nodes = Arrayi::Constant(block_size);
@@ -83,7 +75,7 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
         tbb::parallel_for(std::size_t(0), band_blocks.size(), [&](std::size_t slot) {
             const Arrayi first_node = blockIndex(band_blocks[slot]) * block_size;
             forEachIndexInBox(Arrayi::Zero(), local_nodes, [&](const Arrayi &l) {
-                function(first_node + l, slot * nodes_per_block_ + linearCellIndex(l, local_nodes));
+                function(first_node + l, slot * nodes_per_block + linearCellIndex(l, local_nodes));
             });
         });
     };
@@ -214,7 +206,7 @@ long LevelSet::nodeSlot(const Arrayi &node, Real &far_phi) const
         return -1;
     }
     const Arrayi local = node - block * block_size;
-    return static_cast<long>(state) * nodes_per_block_ +
+    return static_cast<long>(state) * nodes_per_block +
            static_cast<long>(linearCellIndex(local, Arrayi::Constant(block_size)));
 }
 

@@ -20,6 +20,12 @@ class LevelSet
   public:
     /** Nodes per block edge; small blocks hug the surface tightly. */
     static constexpr int block_size = 4;
+    static constexpr std::size_t nodes_per_block = [] {
+        std::size_t n = 1;
+        for (int d = 0; d < Dimensions; ++d)
+            n *= block_size;
+        return n;
+    }();
     /** Nodal values are kept in single precision: within the band their error (1e-7 of the band
      *  width) is far below the interpolation error, and the band takes half the memory. */
     using StoredReal = float;
@@ -42,7 +48,7 @@ class LevelSet
     Real spacing() const { return spacing_; }
     Real bandWidth() const { return band_width_; }
     std::size_t numberOfBlocks() const { return block_state_.size(); }
-    std::size_t numberOfBandBlocks() const { return phi_.size() / nodes_per_block_; }
+    std::size_t numberOfBandBlocks() const { return phi_.size() / nodes_per_block; }
     std::size_t memoryBytes() const;
 
     // Fields of one value per stored node, kept by other classes (see WallShapeCorrection).
@@ -80,7 +86,6 @@ class LevelSet
     Real band_width_;
     Real far_value_;
     Arrayi number_of_blocks_;
-    int nodes_per_block_;
     std::vector<int> block_state_; // far_outside, far_inside, or the index of the block's data
     std::vector<std::size_t> stored_blocks_; // linear block index of each data slot
     std::vector<StoredReal> phi_;

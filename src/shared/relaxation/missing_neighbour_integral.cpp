@@ -97,23 +97,31 @@ void MissingNeighbourIntegral::computeCorrection(const WendlandC2Kernel &kernel,
         points.push_back(p);
     });
 
-    requireMemory(double(level_set.numberOfStoredNodes()) * sizeof(LevelSet::StoredVector),
-                  "the missing-neighbour integral on the level set");
-    correction_.assign(level_set.numberOfStoredNodes(), LevelSet::StoredVector::Zero());
     // Particles are corrected where phi > -cutoff; the nodes of their cells lie within a cell
-    // diagonal of that.
+    // diagonal of that. Only the level-set blocks holding such nodes get data.
     const Real diagonal = spacing * std::sqrt(Real(Dimensions));
     const Real lowest_phi = -(cutoff + diagonal), highest_phi = diagonal;
-    const std::size_t blocks = level_set.numberOfStoredNodes() / numberOfCells(Arrayi::Constant(block));
+    const std::size_t blocks = level_set.numberOfStoredNodes() / nodes_per_block;
+    std::vector<char> needed(blocks, 0);
     tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
         const Arrayi first = level_set.firstNodeOfStoredBlock(b);
-        bool needed = false;
         forEachIndexInBox(Arrayi::Zero(), Arrayi::Constant(block), [&](const Arrayi &l) {
             const Real phi = level_set.nodeSignedDistance(first + l);
-            needed = needed || (phi > lowest_phi && phi < highest_phi);
+            needed[b] = needed[b] || (phi > lowest_phi && phi < highest_phi);
         });
-        if (!needed)
+    });
+    block_data_.assign(blocks, -1);
+    std::size_t blocks_with_data = 0;
+    for (std::size_t b = 0; b < blocks; ++b)
+        if (needed[b])
+            block_data_[b] = static_cast<long>(blocks_with_data++);
+    requireMemory(double(blocks_with_data) * nodes_per_block * sizeof(LevelSet::StoredVector),
+                  "the missing-neighbour integral on the level set");
+    correction_.assign(blocks_with_data * nodes_per_block, LevelSet::StoredVector::Zero());
+    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+        if (block_data_[b] < 0)
             return;
+        const Arrayi first = level_set.firstNodeOfStoredBlock(b);
         std::vector<Real> phi(numberOfCells(gathered));
         const Arrayi lower = first - halo;
         forEachIndexInBox(Arrayi::Zero(), gathered, [&](const Arrayi &l) {
@@ -138,7 +146,7 @@ void MissingNeighbourIntegral::computeCorrection(const WendlandC2Kernel &kernel,
                 if (difference != 0.0)
                     sum += difference * p.kernel_gradient_volume;
             }
-            correction_[slot] = sum.cast<float>();
+            correction_[block_data_[b] * nodes_per_block + (slot - b * nodes_per_block)] = sum.cast<float>();
         });
     });
 }

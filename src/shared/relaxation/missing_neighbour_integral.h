@@ -46,20 +46,31 @@ class MissingNeighbourIntegral
         for (int c = 0; c < LevelSet::Stencil::corners; ++c)
             if (stencil.slot[c] >= 0)
                 sum += stencil.weight[c] * (stencil.across_middle ? nodeIntegral(stencil.slot[c])
-                                                                  : Vecd(correction_[stencil.slot[c]].cast<Real>()));
+                                                                  : correction(stencil.slot[c]));
         return stencil.across_middle ? sum : Vecd(planeIntegral(phi) * normal + sum);
     }
     /** F(phi): the kernel's integral over a plane at distance |phi|. */
     Real planeIntegral(Real phi) const;
     /** Spacing of the quadrature grid. */
     Real quadratureSpacing() const { return quadrature_spacing_; }
-    std::size_t memoryBytes() const { return correction_.capacity() * sizeof(LevelSet::StoredVector); }
+    std::size_t memoryBytes() const
+    {
+        return correction_.capacity() * sizeof(LevelSet::StoredVector) + block_data_.capacity() * sizeof(long);
+    }
 
   private:
+    static constexpr std::size_t nodes_per_block = LevelSet::nodes_per_block;
+
+    /** D at a stored level-set node; zero in blocks farther from the surface than a particle's cell. */
+    Vecd correction(std::size_t slot) const
+    {
+        const long data = block_data_[slot / nodes_per_block];
+        return data < 0 ? Vecd(Vecd::Zero())
+                        : Vecd(correction_[data * nodes_per_block + slot % nodes_per_block].cast<Real>());
+    }
     Vecd nodeIntegral(std::size_t slot) const
     {
-        return planeIntegral(level_set_.storedSignedDistance(slot)) * level_set_.nodeNormal(slot) +
-               correction_[slot].cast<Real>();
+        return planeIntegral(level_set_.storedSignedDistance(slot)) * level_set_.nodeNormal(slot) + correction(slot);
     }
     void computeCorrection(const WendlandC2Kernel &kernel, Real dx);
 
@@ -68,6 +79,7 @@ class MissingNeighbourIntegral
     Real quadrature_spacing_ = 0.0;
     bool whole_integral_across_middles_;
     std::vector<Real> plane_integral_table_;         // F at equal steps over [0, cutoff]
-    std::vector<LevelSet::StoredVector> correction_; // D, one per stored level-set node
+    std::vector<long> block_data_;                   // per stored level-set block: its data, or -1
+    std::vector<LevelSet::StoredVector> correction_; // D at the nodes of the blocks with data
 };
 } // namespace bodyfit

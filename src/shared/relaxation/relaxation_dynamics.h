@@ -43,6 +43,12 @@ class RelaxationAcceleration : public LocalDynamics
         acceleration_[i] = -2.0 * sum;
     }
 
+    /** The missing neighbours' integral on the level set; null without the level-set correction. */
+    const MissingNeighbourIntegral *missingNeighbours() const
+    {
+        return missing_neighbours_ ? &*missing_neighbours_ : nullptr;
+    }
+
   private:
     InnerRelation &inner_;
     const WendlandC2Kernel &kernel_;
@@ -76,8 +82,8 @@ struct HeldBySurface
 /** dt = 0.25 sqrt(h / max|a|) (Eq. 6), so that no particle moves more than h/32 in a step, with
  *  |a| the acceleration that moves a particle: without the outward push on the particles that
  *  bounding holds. That push is the largest acceleration there is, on the surface layer, and
- *  would otherwise set a step on which the other particles barely move (in a stent, the median
- *  particle 1/70 as far as the step allows). Without that push to hold it down, Eq. 6 would let
+ *  would otherwise set a step on which the other particles barely move (in the propeller, the median
+ *  particle 1/60 as far as the step allows). Without that push to hold it down, Eq. 6 would let
  *  dt grow as the particles settle until the relaxation overshoots, so dt is also kept below
  *  the stable step of an evenly spaced lattice (stableTimeStep). */
 class RelaxationTimeStep : public LocalDynamics

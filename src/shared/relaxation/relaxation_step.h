@@ -26,6 +26,7 @@ class RelaxationStep
     /** Mean interior consistency residual of the configuration the last step started from. */
     Real interiorResidual() { return interior_residual_.exec(); }
     Real lastTimeStep() const { return last_dt_; }
+    const RelaxationAcceleration &acceleration() const { return acceleration_; }
     /** Particles removed so far as too close to another. */
     std::size_t removedParticles() const { return removed_particles_; }
 

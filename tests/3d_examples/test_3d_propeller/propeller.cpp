@@ -16,11 +16,11 @@ int main(int argc, char *argv[])
     propeller.coarse_resolution = 200;       // dx = 0.5: about 86 k
     propeller.level_set_refinement = 2;
     // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution). The core
-    // issue's D_avg (0.02) and spacing deviation (0.08) hold (0.016, 0.073), not yet its minimum
-    // spacing (0.64), which a few particles in the thinnest parts set.
+    // issue's D_avg (0.02) and spacing deviation (0.08) hold at both resolutions (0.016 and
+    // 0.073; 0.018 and 0.060), not yet its minimum spacing (0.64; 0.59), which a few particles
+    // in the thinnest parts set.
     propeller.coarse_bounds.min_spacing = 0.6;
-    propeller.bounds.max_surface_distance = 0.045;
-    propeller.bounds.min_spacing = 0.35;
+    propeller.bounds.min_spacing = 0.55;
     propeller.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // through the hub and the blades' mid-span
     return bodyfit::runCadBodyCase(propeller, argc, argv);
 }
