@@ -354,7 +354,7 @@ RunEstimate estimateRun(const MeshFacts &mesh, double dx, int refinement)
     estimate.particle_bytes = estimate.expected_particles * estimated_bytes_per_particle;
 
     // The level set as LevelSet builds it: a flag per block of block_size^d nodes over the box grown
-    // by the band, and phi plus gradient at every node of the blocks within the band of the surface.
+    // by the band, and phi, gradient and a flag at every node of the blocks within the band.
     const double spacing = dx / refinement, band = 4.0 * dx;
     const double block_length = LevelSet::block_size * spacing;
     const double half_diagonal = 0.5 * block_length * std::sqrt(double(Dimensions));
@@ -368,8 +368,14 @@ RunEstimate estimateRun(const MeshFacts &mesh, double dx, int refinement)
     const double shell_thickness = 2.0 * (band + half_diagonal) + block_length;
     const double band_blocks =
         std::min(total_blocks, mesh.surface_area * shell_thickness / std::pow(block_length, Dimensions));
+    // And the missing-neighbour integral: a vector per node of the band blocks within a cut-off
+    // (2.1 dx) of the surface, on its inside.
+    const double integral_shell = 2.1 * dx + 2.0 * half_diagonal + block_length;
+    const double integral_blocks =
+        std::min(band_blocks, mesh.surface_area * integral_shell / std::pow(block_length, Dimensions));
     estimate.level_set_bytes = total_blocks * (sizeof(int) + 1.0) +
-                               band_blocks * (nodes_per_block * LevelSet::bytes_per_node + sizeof(std::size_t));
+                               band_blocks * (nodes_per_block * LevelSet::bytes_per_node + sizeof(std::size_t) + sizeof(long)) +
+                               integral_blocks * nodes_per_block * sizeof(LevelSet::StoredVector);
     if (!std::isfinite(estimate.level_set_bytes)) // a box or dx beyond double range: no machine has that memory
         estimate.level_set_bytes = std::numeric_limits<double>::infinity();
     return estimate;
@@ -384,8 +390,9 @@ void installInterruptHandlers()
     sigaction(SIGTERM, &action, nullptr);
 }
 
-int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream &err)
+int runGenerate(const GenerateOptions &given, std::ostream &out, std::ostream &err)
 {
+    GenerateOptions options = given; // with the level-set refinement decided once the mesh is read
     Timer total_timer, timer;
     std::unique_ptr<tbb::global_control> thread_limit;
     if (options.threads > 0)
@@ -408,6 +415,10 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
     const std::string thin_parts = thinRegionWarning(findThinRegions(*mesh, dx, 4.0 * dx), dx);
     if (!thin_parts.empty())
         run.mesh.warnings.push_back(thin_parts);
+    // Walls and struts a few dx thick need level-set nodes closer than dx to keep both sides
+    // apart (the stents: 3 to 4 dx across); thicker bodies do as well with nodes at dx.
+    if (options.refinement == 0)
+        options.refinement = findThinRegions(*mesh, 3.0 * dx, 4.0 * dx).empty() ? 1 : 2;
     if (run.mesh.box.isEmpty() || !run.mesh.box.lower.allFinite() || !run.mesh.box.upper.allFinite())
         throw InputError("mesh '" + options.mesh + "' has coordinates that are not finite after --scale " +
                          formatG(options.scale) + " and --translate (choose a smaller scale or offset)");

@@ -122,6 +122,9 @@ check "--dry-run prints triangles, bounding box, volume and memory" \
 check "--dry-run writes no file at all" bash -c "[ -z \"\$(ls -A '$work/dry')\" ]"
 
 # --scale 0.5 --translate 100,0,0: the sphere of radius 20 around (100, 0, 0).
+check "--dry-run keeps level-set nodes at dx in the thick sphere" grep -qE 'level-set spacing +8 +\(dx / 1\)' "$work/dry.out"
+run thin generate "$(dirname "$mesh")/stent_palmaz_schatz.stl" --dx 0.04 --dry-run
+check "--dry-run halves the level-set spacing in a stent 3 dx thick" grep -qE 'level-set spacing +0.02 +\(dx / 2\)' "$work/thin.out"
 run moved generate "$mesh" --dx 8 --scale 0.5 --translate 100,0,0 --dry-run
 lower=$(sed -nE 's/^  bounding box lower +//p' "$work/moved.out")
 upper=$(sed -nE 's/^  bounding box upper +//p' "$work/moved.out")

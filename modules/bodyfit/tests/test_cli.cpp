@@ -54,7 +54,7 @@ TEST(CliOptions, DefaultsAndAllOptions)
     EXPECT_EQ(d.perturbation, 0.25);
     EXPECT_EQ(d.output, "bodyfit_output");
     EXPECT_EQ(d.formats, (std::vector<std::string>{"vtp", "csv", "reload"}));
-    EXPECT_EQ(d.refinement, 1);
+    EXPECT_EQ(d.refinement, 0); // decided by the mesh
     EXPECT_FALSE(d.dry_run);
     EXPECT_FALSE(d.quiet);
 
