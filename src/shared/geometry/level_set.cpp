@@ -155,11 +155,9 @@ Vecd LevelSet::nodeNormal(std::size_t slot) const
     return norm > 0.0 ? Vecd(gradient / norm) : Vecd(Vecd::Zero());
 }
 
-bool LevelSet::stencil(const Vecd &point, Stencil &stencil) const
+bool LevelSet::locateCell(const Vecd &point, Arrayi &cell, Vecd &weight) const
 {
     const Vecd scaled = (point - origin_) / spacing_;
-    Arrayi cell;
-    Vecd weight;
     for (int d = 0; d < Dimensions; ++d)
     {
         const Real floor_value = std::floor(scaled[d]);
@@ -168,20 +166,35 @@ bool LevelSet::stencil(const Vecd &point, Stencil &stencil) const
         cell[d] = static_cast<int>(floor_value);
         weight[d] = scaled[d] - floor_value;
     }
+    return true;
+}
+
+Real LevelSet::cornerNode(const Arrayi &cell, const Vecd &weight, int corner, Arrayi &node)
+{
+    node = cell;
+    Real w = 1.0;
+    for (int d = 0; d < Dimensions; ++d)
+    {
+        const int bit = (corner >> d) & 1;
+        node[d] += bit;
+        w *= bit ? weight[d] : 1.0 - weight[d];
+    }
+    return w;
+}
+
+bool LevelSet::stencil(const Vecd &point, Stencil &stencil) const
+{
+    Arrayi cell;
+    Vecd weight;
+    if (!locateCell(point, cell, weight))
+        return false;
     bool beside_middle = false;
     for (int corner = 0; corner < Stencil::corners; ++corner)
     {
-        Arrayi node = cell;
-        Real w = 1.0;
-        for (int d = 0; d < Dimensions; ++d)
-        {
-            const int bit = (corner >> d) & 1;
-            node[d] += bit;
-            w *= bit ? weight[d] : 1.0 - weight[d];
-        }
+        Arrayi node;
+        stencil.weight[corner] = cornerNode(cell, weight, corner, node);
         Real far_phi;
         stencil.slot[corner] = nodeSlot(node, far_phi);
-        stencil.weight[corner] = w;
         beside_middle = beside_middle || (stencil.slot[corner] >= 0 && beside_middle_[stencil.slot[corner]]);
     }
     stencil.across_middle = false;
@@ -213,23 +226,16 @@ long LevelSet::nodeSlot(const Arrayi &node, Real &far_phi) const
 void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
 {
     constexpr int corners = 1 << Dimensions;
-    const Vecd scaled = (point - origin_) / spacing_;
     Arrayi cell;
     Vecd weight;
-    for (int d = 0; d < Dimensions; ++d)
+    if (!locateCell(point, cell, weight))
     {
-        const Real floor_value = std::floor(scaled[d]);
-        if (!(floor_value >= 0.0) || floor_value >= Real(number_of_blocks_[d] * block_size - 1))
-        {
-            // Outside the mesh (or NaN): far outside the shape by construction.
-            if (phi)
-                *phi = far_value_;
-            if (gradient)
-                gradient->setZero();
-            return;
-        }
-        cell[d] = static_cast<int>(floor_value);
-        weight[d] = scaled[d] - floor_value;
+        // Outside the mesh (or NaN): far outside the shape by construction.
+        if (phi)
+            *phi = far_value_;
+        if (gradient)
+            gradient->setZero();
+        return;
     }
     long corner_slot[corners];
     Real corner_weight[corners];
@@ -238,14 +244,8 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
     Vecd interpolated_gradient = Vecd::Zero();
     for (int corner = 0; corner < corners; ++corner)
     {
-        Arrayi node = cell;
-        Real w = 1.0;
-        for (int d = 0; d < Dimensions; ++d)
-        {
-            const int bit = (corner >> d) & 1;
-            node[d] += bit;
-            w *= bit ? weight[d] : 1.0 - weight[d];
-        }
+        Arrayi node;
+        const Real w = cornerNode(cell, weight, corner, node);
         Real far_phi;
         const long slot = nodeSlot(node, far_phi);
         corner_slot[corner] = slot;

@@ -79,6 +79,10 @@ class LevelSet
     static constexpr int far_inside = -2;
 
     void interpolate(const Vecd &point, Real *phi, Vecd *gradient) const;
+    /** The cell holding a point and the point's fractions across it; false outside the mesh. */
+    bool locateCell(const Vecd &point, Arrayi &cell, Vecd &weight) const;
+    /** A corner node of that cell and its multilinear weight. */
+    static Real cornerNode(const Arrayi &cell, const Vecd &weight, int corner, Arrayi &node);
     Arrayi blockIndex(std::size_t linear) const;
 
     Vecd origin_;
