@@ -1,6 +1,6 @@
 // The four terms of a CAD-BPG relaxation step, one local-dynamics class each:
 //   RelaxationAcceleration  a_i = -2 p0/rho sum_j V_j grad_i W_ij          (paper Eq. 4)
-//   RelaxationTimeStep      dt = 0.25 sqrt(h / max|a|)                      (Eq. 6)
+//   RelaxationTimeStep      dt = 0.25 sqrt(h / max|a|), |a| that moves      (Eq. 6)
 //   PositionUpdate          r_i += a_i dt^2 / 2, velocity zeroed each step  (Eq. 5)
 //   SurfaceBounding         r_i -= (phi_i + dx/2) N_i where phi_i >= -dx/2  (Eq. 9)
 #pragma once
