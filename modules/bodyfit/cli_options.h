@@ -37,7 +37,7 @@ struct GenerateOptions
     int threads = 0;            // 0: all cores
     std::string output = "bodyfit_output";
     std::vector<std::string> formats{"vtp", "csv", "reload"}; // in the order given, no duplicates
-    int refinement = 0; // 0: decided by the mesh (automaticRefinement)
+    int refinement = 0; // 0: decided by the mesh once it is read (runGenerate)
     bool dry_run = false;
     bool quiet = false;
 

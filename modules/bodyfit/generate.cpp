@@ -418,7 +418,7 @@ int runGenerate(const GenerateOptions &given, std::ostream &out, std::ostream &e
     // Walls and struts a few dx thick need level-set nodes closer than dx to keep both sides
     // apart (the stents: 3 to 4 dx across); thicker bodies do as well with nodes at dx.
     if (options.refinement == 0)
-        options.refinement = findThinRegions(*mesh, 3.0 * dx, 4.0 * dx).empty() ? 1 : 2;
+        options.refinement = !thin_parts.empty() || !findThinRegions(*mesh, 3.0 * dx, 4.0 * dx).empty() ? 2 : 1;
     if (run.mesh.box.isEmpty() || !run.mesh.box.lower.allFinite() || !run.mesh.box.upper.allFinite())
         throw InputError("mesh '" + options.mesh + "' has coordinates that are not finite after --scale " +
                          formatG(options.scale) + " and --translate (choose a smaller scale or offset)");

@@ -48,7 +48,7 @@ WallTerms wallTerms(const Vecd &half_size, const Vecd &x, Real dx, int refinemen
     shape.levelSet().probe(x, phi, normal);
     WallTerms terms;
     terms.flat = kernelIntegralOverPlane(kernel, phi) * normal;
-    terms.corrected = integral.at(x, phi, normal);
+    terms.corrected = integral.at(x);
     terms.reference = outsideIntegral(kernel, x, half_size, dx);
     return terms;
 }

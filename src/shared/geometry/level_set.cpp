@@ -185,17 +185,30 @@ Real LevelSet::cornerNode(const Arrayi &cell, const Vecd &weight, int corner, Ar
 bool LevelSet::stencil(const Vecd &point, Stencil &stencil) const
 {
     Arrayi cell;
-    Vecd weight;
-    if (!locateCell(point, cell, weight))
+    if (!locateCell(point, cell, stencil.fraction))
+    {
+        // Outside the mesh (or NaN): far outside the shape by construction.
+        for (int corner = 0; corner < Stencil::corners; ++corner)
+        {
+            stencil.slot[corner] = -1;
+            stencil.weight[corner] = 0.0;
+            stencil.phi[corner] = far_value_;
+        }
+        stencil.across_middle = false;
         return false;
+    }
     bool beside_middle = false;
     for (int corner = 0; corner < Stencil::corners; ++corner)
     {
         Arrayi node;
-        stencil.weight[corner] = cornerNode(cell, weight, corner, node);
-        Real far_phi;
-        stencil.slot[corner] = nodeSlot(node, far_phi);
-        beside_middle = beside_middle || (stencil.slot[corner] >= 0 && beside_middle_[stencil.slot[corner]]);
+        stencil.weight[corner] = cornerNode(cell, stencil.fraction, corner, node);
+        const long slot = nodeSlot(node, stencil.phi[corner]);
+        stencil.slot[corner] = slot;
+        if (slot >= 0)
+        {
+            stencil.phi[corner] = phi_[slot];
+            beside_middle = beside_middle || beside_middle_[slot];
+        }
     }
     stencil.across_middle = false;
     if (beside_middle)
@@ -223,40 +236,24 @@ long LevelSet::nodeSlot(const Arrayi &node, Real &far_phi) const
            static_cast<long>(linearCellIndex(local, Arrayi::Constant(block_size)));
 }
 
-void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
+void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil *used) const
 {
-    constexpr int corners = 1 << Dimensions;
-    Arrayi cell;
-    Vecd weight;
-    if (!locateCell(point, cell, weight))
-    {
-        // Outside the mesh (or NaN): far outside the shape by construction.
-        if (phi)
-            *phi = far_value_;
-        if (gradient)
-            gradient->setZero();
-        return;
-    }
-    long corner_slot[corners];
-    Real corner_weight[corners];
-    bool all_stored = true, beside_middle = false;
-    Real interpolated_phi = 0.0;
+    constexpr int corners = Stencil::corners;
+    Stencil local;
+    Stencil &stencil = used ? *used : local;
+    const bool in_mesh = this->stencil(point, stencil);
+    const long *corner_slot = stencil.slot;
+    const Real *corner_weight = stencil.weight;
+    const Vecd &weight = stencil.fraction;
+    bool all_stored = in_mesh;
+    Real interpolated_phi = in_mesh ? 0.0 : far_value_;
     Vecd interpolated_gradient = Vecd::Zero();
-    for (int corner = 0; corner < corners; ++corner)
+    for (int c = 0; c < corners && in_mesh; ++c)
     {
-        Arrayi node;
-        const Real w = cornerNode(cell, weight, corner, node);
-        Real far_phi;
-        const long slot = nodeSlot(node, far_phi);
-        corner_slot[corner] = slot;
-        corner_weight[corner] = w;
-        all_stored = all_stored && slot >= 0;
-        interpolated_phi += w * (slot >= 0 ? Real(phi_[slot]) : far_phi);
-        if (slot >= 0)
-        {
-            interpolated_gradient += w * gradient_[slot].cast<Real>();
-            beside_middle = beside_middle || beside_middle_[slot];
-        }
+        all_stored = all_stored && corner_slot[c] >= 0;
+        interpolated_phi += corner_weight[c] * stencil.phi[c];
+        if (corner_slot[c] >= 0)
+            interpolated_gradient += corner_weight[c] * gradient_[corner_slot[c]].cast<Real>();
     }
 
     // Inside, in a cell that the middle of a thin part (where the nearest surface changes sides)
@@ -267,39 +264,32 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient) const
     // Interpolation overestimates phi there (phi is convex across the middle), so a larger
     // largest plane means no such middle: near a concave edge, where a face's plane runs on
     // through the body, interpolation is the better answer.
-    if (beside_middle && all_stored && interpolated_phi < 0.0)
+    if (stencil.across_middle && all_stored && interpolated_phi < 0.0)
     {
         Vecd corner_gradient[corners];
         for (int c = 0; c < corners; ++c)
             corner_gradient[c] = gradient_[corner_slot[c]].cast<Real>();
-        bool opposing = false;
-        for (int c = 0; c < corners && !opposing; ++c)
-            for (int k = c + 1; k < corners && !opposing; ++k)
-                opposing = corner_gradient[c].dot(corner_gradient[k]) < opposing_normals;
-        if (opposing)
+        int nearest_side = 0;
+        Real largest_plane = -std::numeric_limits<Real>::max();
+        for (int c = 0; c < corners; ++c)
         {
-            int nearest_side = 0;
-            Real largest_plane = -std::numeric_limits<Real>::max();
+            Vecd offset;
+            for (int d = 0; d < Dimensions; ++d)
+                offset[d] = (weight[d] - ((c >> d) & 1)) * spacing_;
+            const Real plane = stencil.phi[c] + corner_gradient[c].dot(offset);
+            if (plane > largest_plane)
+            {
+                largest_plane = plane;
+                nearest_side = c;
+            }
+        }
+        if (largest_plane < interpolated_phi)
+        {
+            interpolated_phi = largest_plane;
+            interpolated_gradient.setZero();
             for (int c = 0; c < corners; ++c)
-            {
-                Vecd offset;
-                for (int d = 0; d < Dimensions; ++d)
-                    offset[d] = (weight[d] - ((c >> d) & 1)) * spacing_;
-                const Real plane = Real(phi_[corner_slot[c]]) + corner_gradient[c].dot(offset);
-                if (plane > largest_plane)
-                {
-                    largest_plane = plane;
-                    nearest_side = c;
-                }
-            }
-            if (largest_plane < interpolated_phi)
-            {
-                interpolated_phi = largest_plane;
-                interpolated_gradient.setZero();
-                for (int c = 0; c < corners; ++c)
-                    if (corner_gradient[c].dot(corner_gradient[nearest_side]) > 0.0)
-                        interpolated_gradient += corner_weight[c] * corner_gradient[c];
-            }
+                if (corner_gradient[c].dot(corner_gradient[nearest_side]) > 0.0)
+                    interpolated_gradient += corner_weight[c] * corner_gradient[c];
         }
     }
     if (phi)
@@ -323,10 +313,10 @@ Vecd LevelSet::probeNormal(const Vecd &point) const
     return norm > 0.0 ? Vecd(gradient / norm) : Vecd(Vecd::Zero());
 }
 
-void LevelSet::probe(const Vecd &point, Real &phi, Vecd &normal) const
+void LevelSet::probe(const Vecd &point, Real &phi, Vecd &normal, Stencil *stencil) const
 {
     Vecd gradient;
-    interpolate(point, &phi, &gradient);
+    interpolate(point, &phi, &gradient, stencil);
     const Real norm = gradient.norm();
     normal = norm > 0.0 ? Vecd(gradient / norm) : Vecd(Vecd::Zero());
 }

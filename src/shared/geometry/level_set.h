@@ -39,7 +39,9 @@ class LevelSet
     Real probeSignedDistance(const Vecd &point) const;
     /** Unit outward normal; zero far from the surface where phi is flat. */
     Vecd probeNormal(const Vecd &point) const;
-    void probe(const Vecd &point, Real &phi, Vecd &normal) const;
+    struct Stencil;
+    /** phi and the normal; `stencil`, if given, gets the nodes that interpolated them. */
+    void probe(const Vecd &point, Real &phi, Vecd &normal, Stencil *stencil = nullptr) const;
     /** Distance from an inside point to the surface on the far side of the part it is in, along
      *  -normal, found by walking inward until phi stops falling (the middle of the part): the
      *  distance to the middle plus the depth there. max_distance if farther than that. */
@@ -51,7 +53,7 @@ class LevelSet
     std::size_t numberOfBandBlocks() const { return phi_.size() / nodes_per_block; }
     std::size_t memoryBytes() const;
 
-    // Fields of one value per stored node, kept by other classes (see WallShapeCorrection).
+    // Fields of one value per stored node, kept by other classes (see MissingNeighbourIntegral).
     std::size_t numberOfStoredNodes() const { return phi_.size(); }
     /** Index of the first node of the stored block in data slot `block`. */
     Arrayi firstNodeOfStoredBlock(std::size_t block) const;
@@ -67,22 +69,25 @@ class LevelSet
     {
         static constexpr int corners = 1 << Dimensions;
         long slot[corners];   // -1 where the node is not stored
-        Real weight[corners];
+        Real weight[corners]; // all zero outside the mesh
+        Real phi[corners];    // the node's phi, or the far value where not stored
+        Vecd fraction;        // of the point across the cell
         bool across_middle;   // the cell holds the middle of a thin part: corners' normals oppose
     };
     /** False outside the mesh. */
     bool stencil(const Vecd &point, Stencil &stencil) const;
+    /** Corner `corner` of the cell whose lower node is `cell`, and its multilinear weight for a
+     *  point at `fraction` across the cell. */
+    static Real cornerNode(const Arrayi &cell, const Vecd &fraction, int corner, Arrayi &node);
     Real storedSignedDistance(std::size_t slot) const { return phi_[slot]; }
 
   private:
     static constexpr int far_outside = -1;
     static constexpr int far_inside = -2;
 
-    void interpolate(const Vecd &point, Real *phi, Vecd *gradient) const;
+    void interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil *stencil = nullptr) const;
     /** The cell holding a point and the point's fractions across it; false outside the mesh. */
     bool locateCell(const Vecd &point, Arrayi &cell, Vecd &weight) const;
-    /** A corner node of that cell and its multilinear weight. */
-    static Real cornerNode(const Arrayi &cell, const Vecd &weight, int corner, Arrayi &node);
     Arrayi blockIndex(std::size_t linear) const;
 
     Vecd origin_;

@@ -55,7 +55,7 @@ void MissingNeighbourIntegral::computeCorrection(const WendlandC2Kernel &kernel,
     const int subdivisions = std::max(1, static_cast<int>(std::ceil(spacing / (0.5 * dx) - 1e-9)));
     const Real q = spacing / subdivisions;
     quadrature_spacing_ = q;
-    const Real cutoff = kernel.cutoffRadius();
+    const Real cutoff = cutoff_;
     const int reach = static_cast<int>(std::ceil(cutoff / q));       // in quadrature cells
     const int halo = floorDivide(reach, subdivisions) + 2;           // in level-set nodes
     const int block = LevelSet::block_size;
@@ -79,14 +79,8 @@ void MissingNeighbourIntegral::computeCorrection(const WendlandC2Kernel &kernel,
         p.number_of_corners = 0;
         for (int c = 0; c < corners; ++c)
         {
-            Arrayi node = base + halo;
-            Real w = 1.0;
-            for (int d = 0; d < Dimensions; ++d)
-            {
-                const int bit = (c >> d) & 1;
-                node[d] += bit;
-                w *= bit ? fraction[d] : 1.0 - fraction[d];
-            }
+            Arrayi node;
+            const Real w = LevelSet::cornerNode(base + halo, fraction, c, node);
             if (w == 0.0)
                 continue;
             p.corner_offset[p.number_of_corners] = static_cast<long>(linearCellIndex(node, gathered)) -

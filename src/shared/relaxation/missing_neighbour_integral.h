@@ -35,19 +35,24 @@ class MissingNeighbourIntegral
     MissingNeighbourIntegral(const LevelSet &level_set, const WendlandC2Kernel &kernel, Real dx);
 
     /** The integral of grad W over the outside within a cut-off of a point, with the level set's
-     *  phi and normal there. */
-    Vecd at(const Vecd &point, Real phi, const Vecd &normal) const
+     *  phi and normal there and the stencil that interpolated them (LevelSet::probe). */
+    Vecd at(const LevelSet::Stencil &stencil, Real phi, const Vecd &normal) const
     {
-        LevelSet::Stencil stencil;
-        if (!level_set_.stencil(point, stencil))
-            return Vecd::Zero();
-        stencil.across_middle = stencil.across_middle && whole_integral_across_middles_;
+        const bool whole = stencil.across_middle && whole_integral_across_middles_;
         Vecd sum = Vecd::Zero();
         for (int c = 0; c < LevelSet::Stencil::corners; ++c)
             if (stencil.slot[c] >= 0)
-                sum += stencil.weight[c] * (stencil.across_middle ? nodeIntegral(stencil.slot[c])
-                                                                  : correction(stencil.slot[c]));
-        return stencil.across_middle ? sum : Vecd(planeIntegral(phi) * normal + sum);
+                sum += stencil.weight[c] * (whole ? nodeIntegral(stencil.slot[c]) : correction(stencil.slot[c]));
+        return whole ? sum : Vecd(planeIntegral(phi) * normal + sum);
+    }
+    /** The same at a point, probing the level set. */
+    Vecd at(const Vecd &point) const
+    {
+        Real phi;
+        Vecd normal;
+        LevelSet::Stencil stencil;
+        level_set_.probe(point, phi, normal, &stencil);
+        return at(stencil, phi, normal);
     }
     /** F(phi): the kernel's integral over a plane at distance |phi|. */
     Real planeIntegral(Real phi) const;

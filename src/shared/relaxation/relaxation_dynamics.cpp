@@ -35,7 +35,7 @@ Real RelaxationTimeStep::stableTimeStep(const WendlandC2Kernel &kernel, Real dx)
     });
     // The lattice overshoots beyond sqrt(2 / K); the disordered configurations relaxation meets
     // are stiffer in places, and 0.3 of that (so dt^2 K / 2 = 0.3) is the largest step at which the
-    // sphere's interior residual keeps falling (0.45 left it at 0.005, eight times higher).
+    // sphere's interior residual keeps falling (0.45 left it at 0.005, seven times higher).
     return std::sqrt(0.3 * 2.0 / stiffness);
 }
 

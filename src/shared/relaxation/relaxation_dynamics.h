@@ -35,11 +35,12 @@ class RelaxationAcceleration : public LocalDynamics
         kernel_gradient_sum_[i] = sum;
         Real phi;
         Vecd normal;
-        level_set_.probe(positions_[i], phi, normal);
+        LevelSet::Stencil stencil;
+        level_set_.probe(positions_[i], phi, normal, &stencil);
         phi_[i] = phi;
         normal_[i] = normal;
         if (level_set_correction_ && phi > -cutoff_)
-            sum += missing_neighbours_->at(positions_[i], phi, normal);
+            sum += missing_neighbours_->at(stencil, phi, normal);
         acceleration_[i] = -2.0 * sum;
     }
 
