@@ -13,6 +13,8 @@ namespace
 {
 /** Normals more than 100 degrees apart belong to opposite sides of a part, not to one edge. */
 constexpr Real opposing_normals = -0.17;
+/** Normals more than 60 degrees apart: also the two faces of an edge, seen from inside it. */
+constexpr Real edge_normals = 0.5;
 
 Arrayi unitOffset(int axis)
 {
@@ -22,8 +24,8 @@ Arrayi unitOffset(int axis)
 }
 } // namespace
 
-LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
-    : spacing_(spacing), band_width_(band_width)
+LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width, bool edges_have_middles)
+    : spacing_(spacing), band_width_(band_width), middle_normals_(edges_have_middles ? edge_normals : opposing_normals)
 {
     if (!(spacing > 0.0) || !std::isfinite(spacing))
         throw InputError("level-set spacing must be a positive finite number");
@@ -85,9 +87,9 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
         gradient_[here] = normal.cast<StoredReal>();
     });
     // Next to the middle of a part thinner than a few nodes, where a neighbour's nearest surface
-    // is the opposite one (normals more than 100 degrees apart, as in interpolate()), differences
-    // of distances cancel across the middle and leave a short vector that points anywhere: there
-    // the exact normal stays.
+    // is the opposite one (normals more than 100 degrees apart, or 60 where edges have middles,
+    // as in interpolate()), differences of distances cancel across the middle and leave a short
+    // vector that points anywhere: there the exact normal stays.
     forEachBandNode([&](const Arrayi &node, std::size_t here) {
         const Vecd exact = gradient_[here].cast<Real>();
         if (exact.squaredNorm() == 0.0)
@@ -97,7 +99,7 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width)
             {
                 Real far_phi;
                 const long other = nodeSlot(node + side * unitOffset(d), far_phi);
-                if (other >= 0 && exact.dot(gradient_[other].cast<Real>()) < opposing_normals)
+                if (other >= 0 && exact.dot(gradient_[other].cast<Real>()) < middle_normals_)
                     beside_middle_[here] = 1;
             }
     });
@@ -215,7 +217,7 @@ bool LevelSet::stencil(const Vecd &point, Stencil &stencil) const
         for (int c = 0; c < Stencil::corners && !stencil.across_middle; ++c)
             for (int k = c + 1; k < Stencil::corners && !stencil.across_middle; ++k)
                 stencil.across_middle = stencil.slot[c] >= 0 && stencil.slot[k] >= 0 &&
-                                        gradient_[stencil.slot[c]].dot(gradient_[stencil.slot[k]]) < opposing_normals;
+                                        gradient_[stencil.slot[c]].dot(gradient_[stencil.slot[k]]) < middle_normals_;
     return true;
 }
 
@@ -257,8 +259,9 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil
     }
 
     // Inside, in a cell that the middle of a thin part (where the nearest surface changes sides)
-    // runs through, corners on its two sides have opposing normals (more than 100 degrees apart:
-    // a right-angled edge is left to interpolation), and interpolating across blurs phi and
+    // runs through, corners on its two sides have opposing normals (more than 100 degrees apart;
+    // a right-angled edge is left to interpolation unless edges have middles), and interpolating
+    // across blurs phi and
     // turns the normal anywhere. There phi is the largest of the corners' planes,
     // phi_c + N_c . (x - x_c), as the distance to the nearer side is, and the normal that side's.
     // Interpolation overestimates phi there (phi is convex across the middle), so a larger

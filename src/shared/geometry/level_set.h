@@ -33,8 +33,13 @@ class LevelSet
     static constexpr std::size_t bytes_per_node = sizeof(StoredReal) + sizeof(StoredVector) + 1;
 
     /** Samples shape.signedDistance() at the nodes of every block within band_width of the
-     *  surface; spacing is the node distance (dx, or dx/2 to resolve thinner features). */
-    LevelSet(const Shape &shape, Real spacing, Real band_width);
+     *  surface; spacing is the node distance (dx, or dx/2 to resolve thinner features).
+     *  With edges_have_middles, the bisector inside a convex edge (normals more than 60 degrees
+     *  apart) is a middle too, not only that between opposite sides (100 degrees): interpolating
+     *  across it overestimates phi, by 0.28 dx at the axis of a 3 dx square beam turned 45 degrees
+     *  to the nodes at dx/2. At nodes as coarse as dx, though, the smooth differenced normals
+     *  along an edge serve the particles' wall model better than the faces' own. */
+    LevelSet(const Shape &shape, Real spacing, Real band_width, bool edges_have_middles = false);
 
     Real probeSignedDistance(const Vecd &point) const;
     /** Unit outward normal; zero far from the surface where phi is flat. */
@@ -93,6 +98,7 @@ class LevelSet
     Vecd origin_;
     Real spacing_;
     Real band_width_;
+    Real middle_normals_; // cosine below which two nodes' normals lie on two sides of a middle
     Real far_value_;
     Arrayi number_of_blocks_;
     std::vector<int> block_state_; // far_outside, far_inside, or the index of the block's data

@@ -11,7 +11,8 @@ namespace bodyfit
 class LevelSetShape : public Shape
 {
   public:
-    /** Level-set node spacing is dx / refinement; the band reaches band_in_dx * dx from the surface. */
+    /** Level-set node spacing is dx / refinement; the band reaches band_in_dx * dx from the surface.
+     *  A refined level set also treats the inside of edges as middles (see LevelSet). */
     LevelSetShape(std::shared_ptr<const Shape> shape, Real dx, int refinement = 1, Real band_in_dx = 4.0);
 
     bool contains(const Vecd &point) const override { return shape_->contains(point); }

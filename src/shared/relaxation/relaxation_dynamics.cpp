@@ -41,9 +41,8 @@ Real RelaxationTimeStep::stableTimeStep(const WendlandC2Kernel &kernel, Real dx)
 
 Real RelaxationTimeStep::outputResult(Real max_squared_acceleration) const
 {
-    const Real max_acceleration = std::sqrt(std::max(max_squared_acceleration, 0.0));
     // A perfectly balanced configuration has no acceleration: any step is then as good as none.
-    return max_acceleration > 0.0 ? std::min(0.25 * std::sqrt(h_ / max_acceleration), stable_dt_) : 0.0;
+    return max_squared_acceleration > 0.0 ? stable_dt_ : 0.0;
 }
 
 InteriorResidual::InteriorResidual(SPHBody &body)

@@ -80,13 +80,13 @@ struct HeldBySurface
     }
 };
 
-/** dt = 0.25 sqrt(h / max|a|) (Eq. 6), so that no particle moves more than h/32 in a step, with
- *  |a| the acceleration that moves a particle: without the outward push on the particles that
- *  bounding holds. That push is the largest acceleration there is, on the surface layer, and
- *  would otherwise set a step on which the other particles barely move (in the propeller, the median
- *  particle 1/60 as far as the step allows). Without that push to hold it down, Eq. 6 would let
- *  dt grow as the particles settle until the relaxation overshoots, so dt is also kept below
- *  the stable step of an evenly spaced lattice (stableTimeStep). */
+/** The pseudo-time step: the stable step of an evenly spaced lattice (stableTimeStep), which
+ *  PositionUpdate shortens per particle by Eq. 6, dt_i = 0.25 sqrt(h / |a_i|), so that no
+ *  particle moves more than h/32. One global Eq. 6 step, set by max|a|, moved the rest far less:
+ *  in the Palmaz-Schatz stent dt stayed at 0.35 to 0.85 of the stable step for 180 of 200 steps,
+ *  set by a few particles in its thin struts. |a| is the acceleration that moves a particle: the
+ *  outward push on a particle that bounding holds, which bounding takes back, does not count.
+ *  The reduction finds whether anything moves at all (a balanced configuration has no step). */
 class RelaxationTimeStep : public LocalDynamics
 {
   public:
@@ -94,7 +94,7 @@ class RelaxationTimeStep : public LocalDynamics
     explicit RelaxationTimeStep(SPHBody &body)
         : LocalDynamics(body), acceleration_(body.particles().getVariable<Vecd>("Acceleration")),
           phi_(body.particles().getVariable<Real>("Phi")), normal_(body.particles().getVariable<Vecd>("Normal")),
-          held_(body.dx()), h_(body.kernel().smoothingLength()), stable_dt_(stableTimeStep(body.kernel(), body.dx())) {}
+          held_(body.dx()), stable_dt_(stableTimeStep(body.kernel(), body.dx())) {}
 
     /** The step beyond which relaxation would overshoot: a fraction of sqrt(2 / K), K being the
      *  stiffness a_i = -K delta of a particle displaced by delta in an evenly spaced lattice. */
@@ -112,12 +112,12 @@ class RelaxationTimeStep : public LocalDynamics
     const ParticleVariable<Real> &phi_;
     const ParticleVariable<Vecd> &normal_;
     HeldBySurface held_;
-    Real h_;
     Real stable_dt_;
 };
 
-/** r += a dt^2 / 2 (Eq. 5); the outward step of a held particle, which bounding takes back,
- *  no longer than h/32, the longest any other particle takes. */
+/** r += a dt_i^2 / 2 (Eq. 5) with dt_i = min(dt, 0.25 sqrt(h / |a_i|)) (Eq. 6 per particle):
+ *  no step longer than h/32. The outward step of a held particle, which bounding takes back, is
+ *  capped apart from the rest of its step. */
 class PositionUpdate : public LocalDynamics
 {
   public:
@@ -131,7 +131,11 @@ class PositionUpdate : public LocalDynamics
     {
         const Real outward = held_.outward(acceleration_[i], phi_[i], normal_[i]);
         const Vecd moving = acceleration_[i] - outward * normal_[i];
-        positions_[i] += 0.5 * dt * dt * moving + std::min(0.5 * dt * dt * outward, longest_step_) * normal_[i];
+        Vecd step = 0.5 * dt * dt * moving;
+        const Real length = step.norm();
+        if (length > longest_step_)
+            step *= longest_step_ / length;
+        positions_[i] += step + std::min(0.5 * dt * dt * outward, longest_step_) * normal_[i];
     }
 
   private:
