@@ -89,11 +89,11 @@ try
     QualityCheck quality;
     quality.expectNear("particle count / expected", particles / expected, 1.0, 0.02);
     quality.expectAtMost("particles outside the sphere", double(outside), 0.0);
-    quality.expectAtMost("D_avg / dx", end.surface_distance, 0.01);
-    quality.expectAtMost("spacing std / mean", end.spacing_relative_std, 0.045);
-    quality.expectAtLeast("minimum spacing / dx", end.spacing_min, 0.72);
-    quality.expectAtMost("interior residual", end.residual_interior, 0.003);
-    quality.expectAtMost("interior residual / random start's", end.residual_interior / start.residual_interior, 0.02);
+    quality.expectAtMost("D_avg / dx", end.surface_distance, 0.004);
+    quality.expectAtMost("spacing std / mean", end.spacing_relative_std, 0.04);
+    quality.expectAtLeast("minimum spacing / dx", end.spacing_min, 0.78);
+    quality.expectAtMost("interior residual", end.residual_interior, 0.001);
+    quality.expectAtMost("interior residual / random start's", end.residual_interior / start.residual_interior, 0.005);
     return quality.report(std::cout);
 }
 catch (const InputError &error)

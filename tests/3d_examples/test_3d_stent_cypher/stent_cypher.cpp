@@ -15,10 +15,8 @@ int main(int argc, char *argv[])
     stent.resolution = 150;            // dx = 0.02 mm: about 300 k particles, 7 across the wall
     stent.coarse_resolution = 86;      // dx = 0.035 mm: about 57 k, 4 across the wall
     stent.level_set_refinement = 2;
-    // At the case resolution all the core issue's bounds hold (D_avg 0.0030, std/mean 0.048,
-    // minimum 0.71). At the coarse one, with 4 dx across the wall, D_avg and the spread hold
-    // (0.0046, 0.051); the minimum spacing reaches 0.6998 in 200 steps, a hair under 0.7.
-    stent.coarse_bounds.min_spacing = 0.65;
+    // All the core issue's bounds hold at both resolutions: coarse, with 4 dx across the wall,
+    // D_avg 0.0059, std/mean 0.054, minimum 0.702 (with little to spare); case, 0.0040, 0.050, 0.73.
     stent.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // across the axis, through a ring
     return bodyfit::runCadBodyCase(stent, argc, argv);
 }

@@ -15,11 +15,8 @@ int main(int argc, char *argv[])
     stent.resolution = 128;            // dx = 0.025 mm: about 300 k particles, 4.8 across the wall
     stent.coarse_resolution = 80;      // dx = 0.04 mm: about 72 k, 3 across the wall
     stent.level_set_refinement = 2;
-    // At the case resolution all the core issue's bounds hold (D_avg 0.0027, std/mean 0.047,
-    // minimum 0.70). At the coarse one, with 3 dx across wall and struts, D_avg and the spread
-    // hold in 200 steps (0.0044, 0.063), not yet the minimum spacing (0.62), set by pairs across
-    // the middle of walls under 3 dx thick.
-    stent.coarse_bounds.min_spacing = 0.58;
+    // All the core issue's bounds hold at both resolutions: coarse, with 3 dx across wall and
+    // struts, D_avg 0.0068, std/mean 0.060, minimum 0.73; case, 0.0042, 0.045, 0.72.
     stent.slice = bodyfit::SlicePlane{2, 7.64, 0.5}; // across the axis, through the end band
     return bodyfit::runCadBodyCase(stent, argc, argv);
 }
