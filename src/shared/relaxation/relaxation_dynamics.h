@@ -1,7 +1,8 @@
 // The four terms of a CAD-BPG relaxation step, one local-dynamics class each:
 //   RelaxationAcceleration  a_i = -2 p0/rho sum_j V_j grad_i W_ij          (paper Eq. 4)
-//   RelaxationTimeStep      dt = 0.25 sqrt(h / max|a|), |a| that moves      (Eq. 6)
-//   PositionUpdate          r_i += a_i dt^2 / 2, velocity zeroed each step  (Eq. 5)
+//   RelaxationTimeStep      dt: the lattice's stable step
+//   PositionUpdate          r_i += a_i dt_i^2 / 2, velocity zeroed each step (Eq. 5),
+//                           dt_i = min(dt, 0.25 sqrt(h / |a_i|)), |a| that moves (Eq. 6)
 //   SurfaceBounding         r_i -= (phi_i + dx/2) N_i where phi_i >= -dx/2  (Eq. 9)
 #pragma once
 

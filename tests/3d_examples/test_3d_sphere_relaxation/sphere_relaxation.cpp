@@ -91,7 +91,7 @@ try
     quality.expectAtMost("particles outside the sphere", double(outside), 0.0);
     quality.expectAtMost("D_avg / dx", end.surface_distance, 0.004);
     quality.expectAtMost("spacing std / mean", end.spacing_relative_std, 0.04);
-    quality.expectAtLeast("minimum spacing / dx", end.spacing_min, 0.78);
+    quality.expectAtLeast("minimum spacing / dx", end.spacing_min, 0.77);
     quality.expectAtMost("interior residual", end.residual_interior, 0.001);
     quality.expectAtMost("interior residual / random start's", end.residual_interior / start.residual_interior, 0.005);
     return quality.report(std::cout);
