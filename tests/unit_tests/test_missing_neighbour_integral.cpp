@@ -17,10 +17,11 @@ using namespace bodyfit;
 
 namespace
 {
-/** sum over the outside of the box |y| <= half_size of grad_x W(x - y) dV, on a grid of dx / 24. */
-Vecd outsideIntegral(const WendlandC2Kernel &kernel, const Vecd &x, const Vecd &half_size, Real dx)
+/** sum over the points y outside (not inside(y)) of grad_x W(x - y) dV, on a grid of spacing q. */
+template <class Inside>
+Vecd outsideIntegral(const WendlandC2Kernel &kernel, const Vecd &x, Real q, const Inside &inside)
 {
-    const Real q = dx / 24.0, cutoff = kernel.cutoffRadius();
+    const Real cutoff = kernel.cutoffRadius();
     const int reach = static_cast<int>(std::ceil(cutoff / q));
     Vecd sum = Vecd::Zero();
     for (int i = -reach; i <= reach; ++i)
@@ -29,12 +30,18 @@ Vecd outsideIntegral(const WendlandC2Kernel &kernel, const Vecd &x, const Vecd &
             {
                 const Vecd offset = Vecd(i, j, k) * q;
                 const Real r = offset.norm();
-                const Vecd y = x + offset;
-                if (r == 0.0 || r >= cutoff || (y.array().abs() <= half_size.array()).all())
+                if (r == 0.0 || r >= cutoff || inside(Vecd(x + offset)))
                     continue;
                 sum -= (kernel.dW(r) / r) * q * q * q * offset;
             }
     return sum;
+}
+
+/** The same over the outside of the box |y| <= half_size, on a grid of dx / 24. */
+Vecd outsideIntegral(const WendlandC2Kernel &kernel, const Vecd &x, const Vecd &half_size, Real dx)
+{
+    return outsideIntegral(kernel, x, dx / 24.0,
+                           [&](const Vecd &y) { return (y.array().abs() <= half_size.array()).all(); });
 }
 
 /** A beam along z, half_size across, turned by `angle` about z: a stent strut between two slots. */
@@ -131,8 +138,6 @@ TEST(MissingNeighbourIntegral, FollowsTheInsideOfABeamTurnedToTheNodes)
     const MissingNeighbourIntegral integral(shape.levelSet(), kernel, dx);
     const Real f0 = kernelIntegralOverPlane(kernel, 0.0);
     const Real c = std::cos(angle), s = std::sin(angle);
-    const Real q = dx / 16.0, cutoff = kernel.cutoffRadius();
-    const int reach = static_cast<int>(std::ceil(cutoff / q));
     Real largest_phi_error = 0.0, largest_error = 0.0, error_sum = 0.0;
     int points = 0;
     // The points at least dx/2 inside, where particles sit, on a grid of dx/4 across.
@@ -140,19 +145,9 @@ TEST(MissingNeighbourIntegral, FollowsTheInsideOfABeamTurnedToTheNodes)
         for (Real v = -hv + 0.5 * dx; v <= hv - 0.5 * dx + 1e-9; v += 0.25 * dx)
         {
             const Vecd x(c * u - s * v, s * u + c * v, 0.37 * dx);
-            Vecd reference = Vecd::Zero();
-            for (int i = -reach; i <= reach; ++i)
-                for (int j = -reach; j <= reach; ++j)
-                    for (int k = -reach; k <= reach; ++k)
-                    {
-                        const Vecd offset = Vecd(i, j, k) * q;
-                        const Real r = offset.norm();
-                        const Vecd y = x + offset;
-                        const Real yu = c * y[0] + s * y[1], yv = -s * y[0] + c * y[1];
-                        if (r == 0.0 || r >= cutoff || (std::abs(yu) <= hu && std::abs(yv) <= hv))
-                            continue;
-                        reference -= (kernel.dW(r) / r) * q * q * q * offset;
-                    }
+            const Vecd reference = outsideIntegral(kernel, x, dx / 16.0, [&](const Vecd &y) {
+                return std::abs(c * y[0] + s * y[1]) <= hu && std::abs(-s * y[0] + c * y[1]) <= hv;
+            });
             const Real exact_phi = std::max(std::abs(u) - hu, std::abs(v) - hv);
             largest_phi_error = std::max(largest_phi_error, std::abs(shape.levelSet().probeSignedDistance(x) - exact_phi));
             const Real error = (integral.at(x) - reference).norm() / f0;
