@@ -261,9 +261,9 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil
     // Inside, in a cell that the middle of a thin part (where the nearest surface changes sides)
     // runs through, corners on its two sides have opposing normals (more than 100 degrees apart;
     // a right-angled edge is left to interpolation unless edges have middles), and interpolating
-    // across blurs phi and
-    // turns the normal anywhere. There phi is the largest of the corners' planes,
-    // phi_c + N_c . (x - x_c), as the distance to the nearer side is, and the normal that side's.
+    // across blurs phi and turns the normal anywhere. There phi is the largest of the corners'
+    // planes, phi_c + N_c . (x - x_c), as the distance to the nearer side is, and the normal that
+    // side's.
     // Interpolation overestimates phi there (phi is convex across the middle), so a larger
     // largest plane means no such middle: near a concave edge, where a face's plane runs on
     // through the body, interpolation is the better answer.

@@ -77,7 +77,8 @@ class LevelSet
         Real weight[corners]; // all zero outside the mesh
         Real phi[corners];    // the node's phi, or the far value where not stored
         Vecd fraction;        // of the point across the cell
-        bool across_middle;   // the cell holds the middle of a thin part: corners' normals oppose
+        bool across_middle;   // the cell holds the middle of a thin part (or, if edges have middles,
+                              // the inside of an edge): corners' normals oppose
     };
     /** False outside the mesh. */
     bool stencil(const Vecd &point, Stencil &stencil) const;

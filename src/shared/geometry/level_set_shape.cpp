@@ -21,7 +21,8 @@ Real checkedSpacing(const Shape &shape, Real dx, int refinement)
 } // namespace
 
 LevelSetShape::LevelSetShape(std::shared_ptr<const Shape> shape, Real dx, int refinement, Real band_in_dx)
-    : Shape(shape->name()), shape_(shape), level_set_(*shape, checkedSpacing(*shape, dx, refinement), band_in_dx * dx, refinement >= 2)
+    : Shape(shape->name()), shape_(shape),
+      level_set_(*shape, checkedSpacing(*shape, dx, refinement), band_in_dx * dx, refinement >= 2)
 {
 }
 } // namespace bodyfit
