@@ -17,9 +17,9 @@ int main(int argc, char *argv[])
     propeller.level_set_refinement = 2;
     // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution). The core
     // issue's D_avg (0.02) and spacing deviation (0.08) hold at both resolutions (0.013 and
-    // 0.071; 0.0093 and 0.058), not yet its minimum spacing (0.67; 0.66): pairs straight across
-    // blade parts 1.4 to 1.7 dx thick, whose two surface layers are 0.4 to 0.7 dx apart, and
-    // whose mutual push is along the normal, which bounding takes back.
+    // 0.071; 0.0093 and 0.058), not yet its minimum spacing (0.67; 0.66): pairs across blade
+    // parts 1.4 to 1.7 dx thick, whose two surface layers are 0.4 to 0.7 dx apart; they push
+    // each other mostly along the normal, which bounding takes back, and stay jammed.
     propeller.coarse_bounds.min_spacing = 0.65;
     propeller.bounds.min_spacing = 0.64;
     propeller.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // through the hub and the blades' mid-span
