@@ -39,12 +39,6 @@ Real RelaxationTimeStep::stableTimeStep(const WendlandC2Kernel &kernel, Real dx)
     return std::sqrt(0.3 * 2.0 / stiffness);
 }
 
-Real RelaxationTimeStep::outputResult(Real max_squared_acceleration) const
-{
-    // A perfectly balanced configuration has no acceleration: any step is then as good as none.
-    return max_squared_acceleration > 0.0 ? stable_dt_ : 0.0;
-}
-
 InteriorResidual::InteriorResidual(SPHBody &body)
     : LocalDynamics(body), phi_(body.particles().getVariable<Real>("Phi")),
       kernel_gradient_sum_(body.particles().getVariable<Vecd>("KernelGradientSum")),

@@ -1,6 +1,6 @@
 // The four terms of a CAD-BPG relaxation step, one local-dynamics class each:
 //   RelaxationAcceleration  a_i = -2 p0/rho sum_j V_j grad_i W_ij          (paper Eq. 4)
-//   RelaxationTimeStep      dt: the lattice's stable step
+//   RelaxationTimeStep      dt: the lattice's stable step, once
 //   PositionUpdate          r_i += a_i dt_i^2 / 2, velocity zeroed each step (Eq. 5),
 //                           dt_i = min(dt, 0.25 sqrt(h / |a_i|)), |a| that moves (Eq. 6)
 //   SurfaceBounding         r_i -= (phi_i + dx/2) N_i where phi_i >= -dx/2  (Eq. 9)
@@ -81,44 +81,22 @@ struct HeldBySurface
     }
 };
 
-/** The pseudo-time step: the stable step of an evenly spaced lattice (stableTimeStep), which
- *  PositionUpdate shortens per particle by Eq. 6, dt_i = 0.25 sqrt(h / |a_i|), so that no
+/** The pseudo-time step, the same at every step: the stable step of an evenly spaced lattice,
+ *  which PositionUpdate shortens per particle by Eq. 6, dt_i = 0.25 sqrt(h / |a_i|), so that no
  *  particle moves more than h/32. One global Eq. 6 step, set by max|a|, moved the rest far less:
  *  in the Palmaz-Schatz stent dt stayed at 0.35 to 0.85 of the stable step for 180 of 200 steps,
- *  set by a few particles in its thin struts. |a| is the acceleration that moves a particle: the
- *  outward push on a particle that bounding holds, which bounding takes back, does not count.
- *  The reduction finds whether anything moves at all (a balanced configuration has no step). */
-class RelaxationTimeStep : public LocalDynamics
+ *  set by a few particles in its thin struts. */
+struct RelaxationTimeStep
 {
-  public:
-    using Operation = ReduceMax;
-    explicit RelaxationTimeStep(SPHBody &body)
-        : LocalDynamics(body), acceleration_(body.particles().getVariable<Vecd>("Acceleration")),
-          phi_(body.particles().getVariable<Real>("Phi")), normal_(body.particles().getVariable<Vecd>("Normal")),
-          held_(body.dx()), stable_dt_(stableTimeStep(body.kernel(), body.dx())) {}
-
     /** The step beyond which relaxation would overshoot: a fraction of sqrt(2 / K), K being the
      *  stiffness a_i = -K delta of a particle displaced by delta in an evenly spaced lattice. */
     static Real stableTimeStep(const WendlandC2Kernel &kernel, Real dx);
-
-    Real reduce(std::size_t i, Real) const
-    {
-        const Real outward = held_.outward(acceleration_[i], phi_[i], normal_[i]);
-        return (acceleration_[i] - outward * normal_[i]).squaredNorm();
-    }
-    Real outputResult(Real max_squared_acceleration) const;
-
-  private:
-    const ParticleVariable<Vecd> &acceleration_;
-    const ParticleVariable<Real> &phi_;
-    const ParticleVariable<Vecd> &normal_;
-    HeldBySurface held_;
-    Real stable_dt_;
 };
 
 /** r += a dt_i^2 / 2 (Eq. 5) with dt_i = min(dt, 0.25 sqrt(h / |a_i|)) (Eq. 6 per particle):
- *  no step longer than h/32. The outward step of a held particle, which bounding takes back, is
- *  capped apart from the rest of its step. */
+ *  no step longer than h/32. |a| is the acceleration that moves a particle: the outward push on
+ *  a particle that bounding holds, the largest acceleration there is and one that bounding takes
+ *  back, is capped apart from the rest of its step. */
 class PositionUpdate : public LocalDynamics
 {
   public:

@@ -25,7 +25,7 @@ class RelaxationStep
     Real exec();
     /** Mean interior consistency residual of the configuration the last step started from. */
     Real interiorResidual() { return interior_residual_.exec(); }
-    Real lastTimeStep() const { return last_dt_; }
+    Real lastTimeStep() const { return time_step_; }
     const RelaxationAcceleration &acceleration() const { return acceleration_; }
     /** Particles removed so far as too close to another. */
     std::size_t removedParticles() const { return removed_particles_; }
@@ -36,10 +36,9 @@ class RelaxationStep
     int steps_ = 0;
     std::size_t removed_particles_ = 0;
     InteractionDynamics<RelaxationAcceleration> acceleration_;
-    ReduceDynamics<RelaxationTimeStep> time_step_;
+    Real time_step_; // RelaxationTimeStep::stableTimeStep: the same at every step
     SimpleDynamics<PositionUpdate> position_update_;
     SimpleDynamics<SurfaceBounding> surface_bounding_;
     ReduceDynamics<InteriorResidual> interior_residual_;
-    Real last_dt_ = 0.0;
 };
 } // namespace bodyfit
