@@ -294,6 +294,29 @@ TEST(SurfaceMeshFile, ReadsVtpThroughSimbody)
     EXPECT_NEAR(cube->signedDistance(Vecd(0.5, 0.5, 0.5)), -0.5, 1e-12);
 }
 
+TEST(LevelSet, IsInsideAPlateThinnerThanItsCellsWhoseNodesAreAllOutside)
+{
+    // A plate 0.3 level-set spacings thick, its lower face on a layer of nodes: every node
+    // around its inside is on or outside the surface, and interpolation says phi >= 0 across
+    // the whole plate. The largest of the corners' planes is right there as well; choosing
+    // interpolation wherever it said outside made phi jump from -0.15 spacings to 0.
+    const Real dx = 0.1, spacing = 0.5 * dx, half_thickness = 0.15 * spacing;
+    LevelSetShape plate(TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(1.0, 1.0, half_thickness), 1), dx, 2);
+    ASSERT_NEAR(plate.levelSet().spacing(), spacing, 1e-12);
+    Real previous = 0.0;
+    for (int n = 1; n < 30; ++n)
+    {
+        const Real height = 2.0 * half_thickness * n / 30.0; // above the lower face
+        const Real expected = -std::min(height, 2.0 * half_thickness - height);
+        const Real phi = plate.levelSet().probeSignedDistance(Vecd(0.013, 0.021, height - half_thickness));
+        EXPECT_NEAR(phi, expected, 0.02 * spacing) << "height " << height;
+        EXPECT_LT(phi, 0.0) << "height " << height;
+        if (n > 1)
+            EXPECT_LE(std::abs(phi - previous), 1.01 * 2.0 * half_thickness / 30.0) << "height " << height;
+        previous = phi;
+    }
+}
+
 TEST(LevelSet, FindsTheOppositeWallOfAThinPart)
 {
     const Real dx = 0.25;

@@ -83,6 +83,43 @@ TEST(Relaxation, StableTimeStepTakesADisplacedLatticeParticlePartWayBack)
     EXPECT_NEAR((after - home).x(), 0.7 * delta.x(), 0.05 * delta.x());
 }
 
+TEST(Relaxation, CloseRangeRepulsionPushesAClosePairApartAndLeavesTheLatticeAlone)
+{
+    // The middle particle of a lattice moved 0.35 dx towards its +x neighbour: 0.65 dx from it,
+    // 1.35 dx from the -x one, over 0.85 dx from the rest. The repulsion adds 2 V A (1 - 0.65 /
+    // 0.85)^2 / dx^4 = 3.54 / dx along -x to the kernel's push, and nothing at all elsewhere.
+    const Real dx = 0.5;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    SPHBody body(system, "sphere", sphereLevelSet(5.0, dx));
+    generateLatticeParticles(body);
+    auto &positions = body.particles().positions();
+    std::size_t centre = 0;
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        if (positions[i].norm() < positions[centre].norm())
+            centre = i;
+    positions[centre] += Vecd(0.35 * dx, 0.0, 0.0);
+    InnerRelation inner(body);
+    inner.update();
+    const auto accelerations = [&](CloseRangeRepulsion repulsion) {
+        InteractionDynamics<RelaxationAcceleration> acceleration(inner, true, repulsion);
+        acceleration.exec();
+        return std::vector<Vecd>(body.particles().getVariable<Vecd>("Acceleration"));
+    };
+    const std::vector<Vecd> kernel_only = accelerations(CloseRangeRepulsion::off());
+    const std::vector<Vecd> with_repulsion = accelerations(CloseRangeRepulsion::standard(dx));
+    const Real expected = 2.0 * 32.0 * std::pow(1.0 - 0.65 / 0.85, 2) / dx;
+    EXPECT_NEAR(expected * dx, 3.54, 0.01);
+    const Vecd added = with_repulsion[centre] - kernel_only[centre];
+    EXPECT_NEAR(added.x(), -expected, 1e-9 * expected);
+    EXPECT_LT(std::abs(added.y()) + std::abs(added.z()), 1e-9 * expected);
+    EXPECT_LT(kernel_only[centre].x(), 0.0);
+    EXPECT_GT(-added.x(), 4.0 * -kernel_only[centre].x()); // the kernel alone barely resists
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        changed += (with_repulsion[i] - kernel_only[i]).norm() > 0.0;
+    EXPECT_EQ(changed, 2u); // the pair, and nothing else
+}
+
 TEST(Relaxation, LatticeFillsTheSphereWithTheExpectedCount)
 {
     const Real dx = 0.5, radius = 5.0;
@@ -98,7 +135,7 @@ TEST(Relaxation, LatticeFillsTheSphereWithTheExpectedCount)
     }
 }
 
-TEST(Relaxation, SurfaceBoundingPutsAnOutsideParticleOnTheHalfSpacingSurface)
+TEST(Relaxation, SurfaceBoundingPutsAnOutsideParticleOnTheHalfSpacingSurfaceAndAnInsideOneStepByStep)
 {
     const Real dx = 0.5, radius = 5.0;
     SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
@@ -113,9 +150,15 @@ TEST(Relaxation, SurfaceBoundingPutsAnOutsideParticleOnTheHalfSpacingSurface)
     bounding.exec();
     const LevelSet &level_set = body.shape().levelSet();
     EXPECT_NEAR(level_set.probeSignedDistance(particles.positions()[0]), -0.5 * dx, 0.01 * dx);
-    EXPECT_NEAR(level_set.probeSignedDistance(particles.positions()[1]), -0.5 * dx, 0.01 * dx);
-    EXPECT_NEAR((particles.positions()[2] - (radius - 2.0 * dx) * direction).norm(), 0.0, 1e-15);
     EXPECT_NEAR(particles.positions()[0].normalized().dot(direction), 1.0, 1e-4);
+    // The inside one goes dx/20 deeper a step, along the normal, until it is on -dx/2.
+    EXPECT_NEAR(particles.positions()[1].norm(), radius - 0.25 * dx, 0.005 * dx);
+    for (int step = 0; step < 9; ++step)
+        bounding.exec();
+    EXPECT_NEAR(level_set.probeSignedDistance(particles.positions()[1]), -0.5 * dx, 0.01 * dx);
+    EXPECT_NEAR(particles.positions()[1].normalized().dot(direction), 1.0, 1e-4);
+    EXPECT_NEAR(level_set.probeSignedDistance(particles.positions()[0]), -0.5 * dx, 0.01 * dx);
+    EXPECT_NEAR((particles.positions()[2] - (radius - 2.0 * dx) * direction).norm(), 0.0, 1e-15);
 }
 
 TEST(Relaxation, SameSeedAndThreadsGiveTheSamePositions)

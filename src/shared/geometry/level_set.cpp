@@ -266,8 +266,11 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil
     // side's.
     // Interpolation overestimates phi there (phi is convex across the middle), so a larger
     // largest plane means no such middle: near a concave edge, where a face's plane runs on
-    // through the body, interpolation is the better answer.
-    if (stencil.across_middle && all_stored && interpolated_phi < 0.0)
+    // through the body, interpolation is the better answer. This holds where interpolation says
+    // outside too: in a part thinner than a cell, whose nodes lie outside it, interpolation gives
+    // phi >= 0 for points well inside, and switching to it at phi = 0 made phi jump by 0.2 dx
+    // within 0.01 dx, and bounding threw the particle half a dx.
+    if (stencil.across_middle && all_stored)
     {
         Vecd corner_gradient[corners];
         for (int c = 0; c < corners; ++c)
@@ -331,7 +334,9 @@ Real LevelSet::distanceToOppositeSurface(const Vecd &point, const Vecd &normal, 
     for (Real s = step; s <= max_distance; s += step)
     {
         const Real phi = probeSignedDistance(point - s * normal);
-        if (phi > previous) // past the middle: the far surface is as far beyond it as its depth
+        // Past the middle, or along it (phi falls by less than half the step: the normal runs
+        // along a ridge of depth): the far surface is as far beyond it as its depth.
+        if (phi > previous - 0.5 * step)
         {
             const Real middle = s - 0.5 * step;
             return std::min(max_distance, middle - std::min(previous, phi));

@@ -48,8 +48,9 @@ class LevelSet
     /** phi and the normal; `stencil`, if given, gets the nodes that interpolated them. */
     void probe(const Vecd &point, Real &phi, Vecd &normal, Stencil *stencil = nullptr) const;
     /** Distance from an inside point to the surface on the far side of the part it is in, along
-     *  -normal, found by walking inward until phi stops falling (the middle of the part): the
-     *  distance to the middle plus the depth there. max_distance if farther than that. */
+     *  -normal, found by walking inward until phi falls by less than half the walk's step (the
+     *  middle of the part, or a ridge of depth the walk runs along): the distance to the middle
+     *  plus the depth there. max_distance if farther than that. */
     Real distanceToOppositeSurface(const Vecd &point, const Vecd &normal, Real max_distance) const;
 
     Real spacing() const { return spacing_; }

@@ -1,5 +1,6 @@
 // The four terms of a CAD-BPG relaxation step, one local-dynamics class each:
-//   RelaxationAcceleration  a_i = -2 p0/rho sum_j V_j grad_i W_ij          (paper Eq. 4)
+//   RelaxationAcceleration  a_i = -2 p0/rho sum_j V_j grad_i W_ij          (paper Eq. 4),
+//                           with a close-range repulsion below 0.85 dx
 //   RelaxationTimeStep      dt: the lattice's stable step, once
 //   PositionUpdate          r_i += a_i dt_i^2 / 2, velocity zeroed each step (Eq. 5),
 //                           dt_i = min(dt, 0.25 sqrt(h / |a_i|)), |a| that moves (Eq. 6)
@@ -8,6 +9,7 @@
 
 #include "inner_relation.h"
 #include "particle_dynamics.h"
+#include "close_range_repulsion.h"
 #include "missing_neighbour_integral.h"
 
 #include <algorithm>
@@ -17,23 +19,30 @@
 namespace bodyfit
 {
 /** Kernel-gradient sum S_i = sum_j V_j grad_i W_ij ("KernelGradientSum"), phi at the particle
- *  ("Phi") and a_i = -2 (S_i + C_i) ("Acceleration"). With level-set correction, C_i stands for the
- *  missing neighbours beyond the surface: the integral of grad W over the outside, F(phi_i) N_i
- *  for a flat wall, with F the kernel's integral over the plane (see MissingNeighbourIntegral).
- *  Without it C_i = 0, as in Eq. 4. */
+ *  ("Phi") and a_i = -2 (S_i + C_i - R_i) ("Acceleration"). With level-set correction, C_i stands
+ *  for the missing neighbours beyond the surface: the integral of grad W over the outside,
+ *  F(phi_i) N_i for a flat wall, with F the kernel's integral over the plane (see
+ *  MissingNeighbourIntegral). Without it C_i = 0, as in Eq. 4. R_i is the close-range repulsion
+ *  of the pairs closer than its radius (see close_range_repulsion.h); zero when it is off. */
 class RelaxationAcceleration : public LocalDynamics
 {
   public:
-    RelaxationAcceleration(InnerRelation &inner, bool level_set_correction);
+    RelaxationAcceleration(InnerRelation &inner, bool level_set_correction,
+                           CloseRangeRepulsion repulsion = CloseRangeRepulsion::off());
 
     void interaction(std::size_t i, Real /*dt*/)
     {
-        Vecd sum = Vecd::Zero();
+        Vecd sum = Vecd::Zero(), repulsion = Vecd::Zero();
         inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &displacement, Real distance) {
             if (distance > 0.0)
+            {
                 sum += (volumes_[j] * kernel_.dW(distance) / distance) * displacement;
+                if (repulsion_.acts(distance))
+                    repulsion += (volumes_[j] * repulsion_.magnitude(distance) / distance) * displacement;
+            }
         });
         kernel_gradient_sum_[i] = sum;
+        sum -= repulsion;
         Real phi;
         Vecd normal;
         LevelSet::Stencil stencil;
@@ -57,6 +66,7 @@ class RelaxationAcceleration : public LocalDynamics
     const LevelSet &level_set_;
     bool level_set_correction_;
     Real cutoff_, dx_;
+    CloseRangeRepulsion repulsion_;
     std::optional<MissingNeighbourIntegral> missing_neighbours_; // with the level-set correction only
     const ParticleVariable<Vecd> &positions_;
     const ParticleVariable<Real> &volumes_;
@@ -130,14 +140,20 @@ class PositionUpdate : public LocalDynamics
  *  (Eq. 9). A part thinner than dx has no phi = -dx/2: there the particle goes to the middle of
  *  the part instead, and stays there. Stepping towards -dx/2 regardless would push it, at every
  *  step, along the tilted normal of a tapering part (a trailing edge) into the thicker part,
- *  which then holds more particles than it has room for. */
+ *  which then holds more particles than it has room for.
+ *  An outside particle goes the whole way at once; one already inside goes at most dx/20 deeper
+ *  a step, a little more than the position update moves it (h/32), so that the surface layer
+ *  still follows. Taken at once, a deep step dropped a particle onto the one beneath: where a
+ *  particle slides along a tapering part its target changes within a step from the middle of a
+ *  thin part to dx/2, 0.2 to 0.5 dx deeper, and the propeller's minimum spacing dipped to 0.5 dx
+ *  for a few steps every 10 to 20 steps. */
 class SurfaceBounding : public LocalDynamics
 {
   public:
     explicit SurfaceBounding(SPHBody &body)
         : LocalDynamics(body), positions_(body.particles().positions()),
           level_set_(body.shape().levelSet()), exact_shape_(body.shape().exactShape()), dx_(body.dx()),
-          half_dx_(0.5 * body.dx()) {}
+          half_dx_(0.5 * body.dx()), longest_inward_step_(0.05 * body.dx()) {}
 
     void update(std::size_t i, Real)
     {
@@ -153,7 +169,7 @@ class SurfaceBounding : public LocalDynamics
         level_set_.probe(full_step_target, target_phi, target_normal);
         if (std::abs(target_phi + half_dx_) < 0.05 * half_dx_ && target_normal.dot(normal) > -0.5)
         {
-            positions_[i] = full_step_target;
+            positions_[i] -= inwardStep(phi, phi + half_dx_) * normal;
             return;
         }
         const Real depth = targetDepth(level_set_, positions_[i], phi, normal, dx_);
@@ -162,7 +178,7 @@ class SurfaceBounding : public LocalDynamics
         // Never past the middle of the part, where the nearest surface and so the normal turn
         // round (by more than 120 degrees; at an edge of the part they turn less): take the
         // longest of step, step/2, step/4 that goes deeper without crossing it.
-        Real step = phi + depth;
+        Real step = inwardStep(phi, phi + depth);
         for (int attempt = 0; attempt < 3; ++attempt, step *= 0.5)
         {
             const Vecd target = positions_[i] - step * normal;
@@ -200,6 +216,10 @@ class SurfaceBounding : public LocalDynamics
     }
 
   private:
+    /** The whole step for an outside particle, which must be inside after bounding; at most
+     *  longest_inward_step_ for one already inside. */
+    Real inwardStep(Real phi, Real step) const { return phi < 0.0 ? std::min(step, longest_inward_step_) : step; }
+
     /** Where the level set cannot see the part (a trailing edge thinner than its cells, where
      *  phi stays near or above zero and the normal runs along the part): just inside the nearest
      *  point of the exact surface, by as little as keeps it inside. Rare, so the exact query's
@@ -225,6 +245,7 @@ class SurfaceBounding : public LocalDynamics
     const LevelSet &level_set_;
     const Shape &exact_shape_;
     Real dx_, half_dx_;
+    Real longest_inward_step_; // of a particle already inside: dx/20
 };
 
 /** Mean |S_i| dx over interior particles (phi < -2h): the zero-order consistency residual that

@@ -4,7 +4,11 @@
 namespace bodyfit
 {
 RelaxationStep::RelaxationStep(InnerRelation &inner, const RelaxationOptions &options)
-    : inner_(inner), options_(options), acceleration_(inner, options.level_set_correction), time_step_(RelaxationTimeStep::stableTimeStep(inner.body().kernel(), inner.body().dx())),
+    : inner_(inner), options_(options),
+      acceleration_(inner, options.level_set_correction,
+                    options.close_range_repulsion ? CloseRangeRepulsion::standard(inner.body().dx())
+                                                  : CloseRangeRepulsion::off()),
+      time_step_(RelaxationTimeStep::stableTimeStep(inner.body().kernel(), inner.body().dx())),
       position_update_(inner.body()), surface_bounding_(inner.body()), interior_residual_(inner.body())
 {
 }

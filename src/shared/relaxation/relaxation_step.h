@@ -10,6 +10,9 @@ struct RelaxationOptions
 {
     /** Add the missing outside neighbours from the level set (see RelaxationAcceleration). */
     bool level_set_correction = true;
+    /** Push apart pairs closer than 0.85 dx harder than the kernel does (close_range_repulsion.h);
+     *  false: the paper's Eq. 4 alone. */
+    bool close_range_repulsion = true;
     /** Every this many steps, remove one particle of each pair closer than
      *  close_pair_fraction * dx (see close_pair_removal.h); 0: never. */
     int close_pair_interval = 10;
