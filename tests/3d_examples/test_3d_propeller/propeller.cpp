@@ -16,12 +16,11 @@ int main(int argc, char *argv[])
     propeller.coarse_resolution = 200;       // dx = 0.5: about 86 k
     propeller.level_set_refinement = 2;
     // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution). The core
-    // issue's D_avg (0.02) and spacing deviation (0.08) hold at both resolutions (0.013 and
-    // 0.071; 0.0093 and 0.058), not yet its minimum spacing (0.67; 0.66): pairs across blade
-    // parts 1.4 to 1.7 dx thick, whose two surface layers are 0.4 to 0.7 dx apart; they push
-    // each other mostly along the normal, which bounding takes back, and stay jammed.
-    propeller.coarse_bounds.min_spacing = 0.65;
-    propeller.bounds.min_spacing = 0.64;
+    // issue's bounds hold at both resolutions: coarse D_avg 0.013, std/mean 0.073, minimum 0.82;
+    // case 0.0094, 0.058, 0.81. The minimum is asserted tighter, at 0.75, to catch a return of
+    // the pairs across blade parts 1.4 to 1.7 dx thick that bounding used to jam at 0.67.
+    propeller.coarse_bounds.min_spacing = 0.75;
+    propeller.bounds.min_spacing = 0.75;
     propeller.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // through the hub and the blades' mid-span
     return bodyfit::runCadBodyCase(propeller, argc, argv);
 }

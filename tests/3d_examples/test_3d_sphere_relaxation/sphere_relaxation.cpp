@@ -22,11 +22,12 @@ try
     defaults.resolution = 20;
     defaults.steps = 200;
     CommandLine command_line("Relaxes particles in a sphere of radius 40 (R/dx = --resolution).", defaults);
-    bool check = false, no_correction = false;
+    bool check = false, no_correction = false, no_repulsion = false;
     std::string reload;
     command_line.addOptions()                                                                      //
         ("check", po::bool_switch(&check), "exit 1 unless the relaxed particles meet the quality bounds") //
         ("no-level-set-correction", po::bool_switch(&no_correction), "relax by the particle sum alone")   //
+        ("no-close-range-repulsion", po::bool_switch(&no_repulsion), "the kernel's push alone, as in Eq. 4") //
         ("reload", po::value<std::string>(&reload), "start from this reload file, not the lattice");
     if (!command_line.parse(argc, argv))
         return 0;
@@ -59,6 +60,7 @@ try
     InnerRelation inner(body);
     RelaxationOptions relaxation_options;
     relaxation_options.level_set_correction = !no_correction;
+    relaxation_options.close_range_repulsion = !no_repulsion;
     RelaxationStep relaxation(inner, relaxation_options);
     const DiagnosticsHistory history = relaxToEquilibrium(relaxation, inner, run, std::cout);
     const double relaxation_seconds = timer.lap();
@@ -91,7 +93,7 @@ try
     quality.expectAtMost("particles outside the sphere", double(outside), 0.0);
     quality.expectAtMost("D_avg / dx", end.surface_distance, 0.004);
     quality.expectAtMost("spacing std / mean", end.spacing_relative_std, 0.04);
-    quality.expectAtLeast("minimum spacing / dx", end.spacing_min, 0.77);
+    quality.expectAtLeast("minimum spacing / dx", end.spacing_min, 0.8);
     quality.expectAtMost("interior residual", end.residual_interior, 0.001);
     quality.expectAtMost("interior residual / random start's", end.residual_interior / start.residual_interior, 0.005);
     return quality.report(std::cout);

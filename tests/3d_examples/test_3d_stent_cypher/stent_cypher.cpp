@@ -16,7 +16,10 @@ int main(int argc, char *argv[])
     stent.coarse_resolution = 86;      // dx = 0.035 mm: about 57 k, 4 across the wall
     stent.level_set_refinement = 2;
     // All the core issue's bounds hold at both resolutions: coarse, with 4 dx across the wall,
-    // D_avg 0.0059, std/mean 0.054, minimum 0.702 (with little to spare); case, 0.0040, 0.050, 0.73.
+    // D_avg 0.0071, std/mean 0.051, minimum 0.82; case, 0.0043, 0.047, 0.82. The minimum is
+    // asserted tighter, at 0.75.
+    stent.coarse_bounds.min_spacing = 0.75;
+    stent.bounds.min_spacing = 0.75;
     stent.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // across the axis, through a ring
     return bodyfit::runCadBodyCase(stent, argc, argv);
 }

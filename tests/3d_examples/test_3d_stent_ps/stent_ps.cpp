@@ -16,7 +16,10 @@ int main(int argc, char *argv[])
     stent.coarse_resolution = 80;      // dx = 0.04 mm: about 72 k, 3 across the wall
     stent.level_set_refinement = 2;
     // All the core issue's bounds hold at both resolutions: coarse, with 3 dx across wall and
-    // struts, D_avg 0.0068, std/mean 0.060, minimum 0.73; case, 0.0042, 0.045, 0.72.
+    // struts, D_avg 0.0082, std/mean 0.057, minimum 0.80; case, 0.0045, 0.043, 0.82. The minimum
+    // is asserted tighter, at 0.75.
+    stent.coarse_bounds.min_spacing = 0.75;
+    stent.bounds.min_spacing = 0.75;
     stent.slice = bodyfit::SlicePlane{2, 7.64, 0.5}; // across the axis, through the end band
     return bodyfit::runCadBodyCase(stent, argc, argv);
 }
