@@ -35,6 +35,23 @@ std::vector<Vecd> relaxedPositions(int threads, std::uint64_t seed, int steps)
         relaxation.exec();
     return body.particles().positions();
 }
+/** The lattice in a sphere of radius 5 at dx = 0.5, and its particle nearest the centre. */
+struct LatticeInSphere
+{
+    const Real dx = 0.5;
+    SPHSystem system{BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx};
+    SPHBody body{system, "sphere", sphereLevelSet(5.0, dx)};
+    std::size_t centre = 0;
+
+    LatticeInSphere()
+    {
+        generateLatticeParticles(body);
+        const auto &positions = body.particles().positions();
+        for (std::size_t i = 0; i < positions.size(); ++i)
+            if (positions[i].norm() < positions[centre].norm())
+                centre = i;
+    }
+};
 } // namespace
 
 TEST(Relaxation, KernelGradientSumVanishesInsideAPerfectLattice)
@@ -58,15 +75,11 @@ TEST(Relaxation, StableTimeStepTakesADisplacedLatticeParticlePartWayBack)
     // One particle in the middle of a lattice, displaced by a tenth of dx: the force on it is
     // -K delta with the stiffness stableTimeStep assumes, and a step at that dt takes it 30 %
     // of the way back, not past its place.
-    const Real dx = 0.5;
-    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
-    SPHBody body(system, "sphere", sphereLevelSet(5.0, dx));
-    generateLatticeParticles(body);
+    LatticeInSphere lattice;
+    const Real dx = lattice.dx;
+    SPHBody &body = lattice.body;
     auto &positions = body.particles().positions();
-    std::size_t centre = 0;
-    for (std::size_t i = 0; i < positions.size(); ++i)
-        if (positions[i].norm() < positions[centre].norm())
-            centre = i;
+    const std::size_t centre = lattice.centre;
     const Vecd delta(0.1 * dx, 0.0, 0.0);
     const Vecd home = positions[centre];
     positions[centre] += delta;
@@ -88,15 +101,11 @@ TEST(Relaxation, CloseRangeRepulsionPushesAClosePairApartAndLeavesTheLatticeAlon
     // The middle particle of a lattice moved 0.35 dx towards its +x neighbour: 0.65 dx from it,
     // 1.35 dx from the -x one, over 0.85 dx from the rest. The repulsion adds 2 V A (1 - 0.65 /
     // 0.85)^2 / dx^4 = 3.54 / dx along -x to the kernel's push, and nothing at all elsewhere.
-    const Real dx = 0.5;
-    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
-    SPHBody body(system, "sphere", sphereLevelSet(5.0, dx));
-    generateLatticeParticles(body);
+    LatticeInSphere lattice;
+    const Real dx = lattice.dx;
+    SPHBody &body = lattice.body;
     auto &positions = body.particles().positions();
-    std::size_t centre = 0;
-    for (std::size_t i = 0; i < positions.size(); ++i)
-        if (positions[i].norm() < positions[centre].norm())
-            centre = i;
+    const std::size_t centre = lattice.centre;
     positions[centre] += Vecd(0.35 * dx, 0.0, 0.0);
     InnerRelation inner(body);
     inner.update();
