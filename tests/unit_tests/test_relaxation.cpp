@@ -103,16 +103,14 @@ TEST(Relaxation, CloseRangeRepulsionPushesAClosePairApartAndLeavesTheLatticeAlon
     // 0.85)^2 / dx^4 = 3.54 / dx along -x to the kernel's push, and nothing at all elsewhere.
     LatticeInSphere lattice;
     const Real dx = lattice.dx;
-    SPHBody &body = lattice.body;
-    auto &positions = body.particles().positions();
     const std::size_t centre = lattice.centre;
-    positions[centre] += Vecd(0.35 * dx, 0.0, 0.0);
-    InnerRelation inner(body);
+    lattice.body.particles().positions()[centre] += Vecd(0.35 * dx, 0.0, 0.0);
+    InnerRelation inner(lattice.body);
     inner.update();
     const auto accelerations = [&](CloseRangeRepulsion repulsion) {
         InteractionDynamics<RelaxationAcceleration> acceleration(inner, true, repulsion);
         acceleration.exec();
-        return std::vector<Vecd>(body.particles().getVariable<Vecd>("Acceleration"));
+        return std::vector<Vecd>(lattice.body.particles().getVariable<Vecd>("Acceleration"));
     };
     const std::vector<Vecd> kernel_only = accelerations(CloseRangeRepulsion::off());
     const std::vector<Vecd> with_repulsion = accelerations(CloseRangeRepulsion::standard(dx));
@@ -124,7 +122,7 @@ TEST(Relaxation, CloseRangeRepulsionPushesAClosePairApartAndLeavesTheLatticeAlon
     EXPECT_LT(kernel_only[centre].x(), 0.0);
     EXPECT_GT(-added.x(), 4.0 * -kernel_only[centre].x()); // the kernel alone barely resists
     std::size_t changed = 0;
-    for (std::size_t i = 0; i < positions.size(); ++i)
+    for (std::size_t i = 0; i < kernel_only.size(); ++i)
         changed += (with_repulsion[i] - kernel_only[i]).norm() > 0.0;
     EXPECT_EQ(changed, 2u); // the pair, and nothing else
 }
