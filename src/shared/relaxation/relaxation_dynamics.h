@@ -27,6 +27,8 @@ namespace bodyfit
 class RelaxationAcceleration : public LocalDynamics
 {
   public:
+    /** Without a repulsion given, Eq. 4 and the level-set term alone; RelaxationStep passes
+     *  CloseRangeRepulsion::standard(dx) unless RelaxationOptions turns it off. */
     RelaxationAcceleration(InnerRelation &inner, bool level_set_correction,
                            CloseRangeRepulsion repulsion = CloseRangeRepulsion::off());
 
