@@ -34,12 +34,13 @@ function(bodyfit_add_library target directory)
   target_include_directories(${target} PUBLIC ${include_dirs} ${CMAKE_CURRENT_SOURCE_DIR}/src/shared
                                               ${BODYFIT_SHARED_INCLUDE_DIRS})
   target_link_libraries(${target} PUBLIC Eigen3::Eigen TBB::tbb Boost::program_options)
+  # Simbody: mesh reading in 3-D, multibody dynamics of moving solids in both dimensions.
+  target_link_libraries(${target} PRIVATE SimTKsimbody SimTKmath SimTKcommon)
+  target_include_directories(${target} SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
 endfunction()
 
 bodyfit_add_library(bodyfit3d for_3D_build)
-target_link_libraries(bodyfit3d PRIVATE SimTKsimbody SimTKmath SimTKcommon)
-target_include_directories(bodyfit3d SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 add_library(bodyfit ALIAS bodyfit3d) # the 3-D library under its old name
 bodyfit_add_library(bodyfit2d for_2D_build)
 target_link_libraries(bodyfit2d PUBLIC Boost::headers) # Boost.Geometry, for polygons
