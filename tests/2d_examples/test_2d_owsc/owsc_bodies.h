@@ -1,0 +1,119 @@
+// The bodies of the OWSC tank: water, the tank (bed, far wall and the flap's base), the piston and
+// the flap, each a body of its own so that the moving ones rebuild only their own cell-linked
+// lists; and the pressure sensors on the flap's front face. Initial particles either on the plain
+// lattice, or body-fitted: all four relaxed together (the water against the walls, the piston and
+// the flap, each solid against its own surface), written once to reload files and read back.
+#pragma once
+
+#include "fluid_particles.h"
+#include "multi_body_relaxation.h"
+#include "owsc_geometry.h"
+#include "rigid_solid.h"
+#include "weakly_compressible_fluid.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace owsc
+{
+enum class InitialParticles
+{
+    lattice,
+    fitted
+};
+inline std::string nameOf(InitialParticles kind) { return kind == InitialParticles::lattice ? "lattice" : "fitted"; }
+
+/** The paper's sensors on the front face (Table 2), y from the still-water level. */
+struct FlapSensor
+{
+    std::string name;
+    Real y;
+};
+inline const std::vector<FlapSensor> flap_sensors = {{"PS01", -0.046}, {"PS03", 0.050}, {"PS05", -0.300}, {"PS13", 0.025}};
+
+struct FittingSettings
+{
+    int relax_steps = 500;
+    Real perturbation = 0.25; // of dx, before relaxing
+    std::uint64_t seed = 1;
+    bool regenerate = false;  // relax again even if the reload files exist
+};
+
+class OwscBodies
+{
+  public:
+    static constexpr Real smoothing_ratio = 1.3;
+
+    OwscBodies(const OwscGeometry &g, Real c0, Real viscosity, int threads)
+        : geometry(g), system(g.domain(), g.dx),
+          water(system, "Water", levelSet(g.waterShape()), smoothing_ratio),
+          tank(system, "Tank", levelSet(g.tankShape()), smoothing_ratio),
+          piston(system, "Piston", levelSet(g.pistonShape()), smoothing_ratio),
+          flap(system, "Flap", levelSet(g.flapShape()), smoothing_ratio),
+          sensors(system, "FlapSensors", nullptr, smoothing_ratio)
+    {
+        system.setThreads(threads);
+        water.setMaterial(std::make_shared<WeaklyCompressibleFluid>("water", g.rho0, c0, viscosity));
+        for (SolidBody *solid : {&tank, &piston, &flap})
+            solid->setMaterial(std::make_shared<RigidSolid>("wall", g.rho0));
+        sensors.particles().resize(flap_sensors.size());
+        for (std::size_t k = 0; k < flap_sensors.size(); ++k)
+            sensors.particles().positions()[k] = Vecd(g.flap_front, g.depth + flap_sensors[k].y);
+    }
+
+    std::vector<SPHBody *> particleBodies() { return {&water, &tank, &piston, &flap}; }
+
+    /** Lattice particles, or body-fitted ones from `folder` (made there first when missing). */
+    void generate(InitialParticles kind, const std::string &folder, const FittingSettings &fitting)
+    {
+        for (SPHBody *body : particleBodies())
+            generateLatticeParticles(*body);
+        if (kind == InitialParticles::lattice)
+            return;
+        const auto path = [&](SPHBody *body) { return folder + "/" + body->name() + ".reload"; };
+        bool have_all = !fitting.regenerate;
+        for (SPHBody *body : particleBodies())
+            have_all = have_all && std::filesystem::exists(path(body));
+        if (!have_all)
+        {
+            std::filesystem::create_directories(folder);
+            std::uint64_t seed = fitting.seed;
+            for (SPHBody *body : particleBodies())
+                perturbPositions(body->particles(), fitting.perturbation * geometry.dx, seed++);
+            RelaxationOptions no_removal; // the water's mass must stay rho0 times its area
+            no_removal.close_pair_interval = 0;
+            MultiBodyRelaxation relaxation(particleBodies(), no_removal);
+            for (int step = 0; step < fitting.relax_steps; ++step)
+                relaxation.exec();
+            for (SPHBody *body : particleBodies())
+                writeReloadFile(path(body), body->particles());
+            std::cout << "  body-fitted particles: " << fitting.relax_steps << " relaxation steps, written to " << folder << "\n";
+        }
+        for (SPHBody *body : particleBodies())
+            reloadParticles(*body, path(body));
+    }
+    /** Fluid and wall state at rest. */
+    void initialize()
+    {
+        initializeFluidParticles(water);
+        for (SolidBody *solid : {&tank, &piston, &flap})
+            initializeWallParticles(*solid);
+    }
+    std::size_t solidParticles() const
+    {
+        return tank.particles().size() + piston.particles().size() + flap.particles().size();
+    }
+
+    OwscGeometry geometry;
+    SPHSystem system;
+    FluidBody water;
+    SolidBody tank, piston, flap;
+    ObserverBody sensors;
+
+  private:
+    std::shared_ptr<LevelSetShape> levelSet(std::shared_ptr<PolygonShape> shape) const
+    {
+        return std::make_shared<LevelSetShape>(shape, geometry.dx);
+    }
+};
+} // namespace owsc

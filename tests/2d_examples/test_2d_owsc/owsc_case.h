@@ -1,0 +1,216 @@
+// The OWSC case (the seed paper's §3.3): waves from a piston on a Simbody-hinged flap, run from
+// lattice and from body-fitted initial particles at the same spacing, each written as a CSV, both
+// on one SVG figure per signal, and compared by wave height and period at WP04, the flap's rotation
+// amplitude and phase against WP04, and the pressure peaks. The bodies: owsc_bodies.h; one run:
+// owsc_simulation.h.
+#pragma once
+
+#include "memory_estimate.h"
+#include "owsc_analysis.h"
+#include "owsc_checks.h"
+#include "owsc_simulation.h"
+#include "svg_plot.h"
+
+#include <iomanip>
+#include <iostream>
+#include <map>
+
+namespace owsc
+{
+namespace po = boost::program_options;
+
+struct CaseSetup
+{
+    std::string name;
+    int resolution; // particles across the flap's thickness (4: dx = 0.03 m, the paper's)
+    double end_time;
+};
+
+struct RunFigures
+{
+    PeriodicFigures wp04, angle;
+    Real phase = NAN; // of the angle behind WP04, degrees
+    std::map<std::string, Real> pressure_peak;
+    std::size_t lost = 0;
+};
+
+inline RunFigures figuresOf(const OwscRecord &r, const RunSettings &s, std::size_t lost)
+{
+    const Real omega = 2.0 * M_PI / s.period, g = OwscGeometry::g;
+    // Whole periods after the first wave has passed: at the group velocity of the shallowest
+    // depth on the way, plus one period.
+    const Real wp04_from = s.settle + 3.99 / groupVelocity(omega, OwscGeometry::depth, g) + s.period;
+    const Real flap_depth = OwscGeometry::depth - OwscGeometry::bed(OwscGeometry::flap_front);
+    const Real flap_from = s.settle + OwscGeometry::flap_front / groupVelocity(omega, flap_depth, g) + s.period;
+    RunFigures f;
+    f.wp04 = periodicFigures(r["time"], r["WP04"], wp04_from, s.end_time, s.period);
+    f.angle = periodicFigures(r["time"], r["angle"], flap_from, s.end_time, s.period);
+    f.phase = phaseLagDegrees(r["time"], r["WP04"], r["angle"], omega, f.angle.start, f.angle.end);
+    for (const FlapSensor &sensor : flap_sensors)
+        f.pressure_peak[sensor.name] = periodicFigures(r["time"], r[sensor.name], flap_from, s.end_time, s.period).peak;
+    f.lost = lost;
+    return f;
+}
+
+inline void printFigures(const std::string &kind, const RunFigures &f, const OwscRecord &r, std::size_t particles)
+{
+    const FluidStepStatistics &st = r.statistics;
+    std::cout << std::setprecision(4) << "  " << kind << ": WP04 height " << f.wp04.height << " m, period " << f.wp04.period
+              << " s (" << f.wp04.periods << " periods from " << f.wp04.start << " s); flap amplitude "
+              << 0.5 * f.angle.height << " deg, phase behind WP04 " << f.phase << " deg (" << f.angle.periods
+              << " periods)\n    pressure peaks";
+    for (const auto &[name, peak] : f.pressure_peak)
+        std::cout << " " << name << " " << peak << " Pa";
+    std::cout << "\n    " << st.advection_steps << " advection and " << st.acoustic_steps << " acoustic steps, " << st.seconds
+              << " s wall (Simbody " << r.simbody_seconds << " s), " << double(particles) * st.acoustic_steps / st.seconds
+              << " particle-steps/s (all particles), " << f.lost << " particles lost\n";
+}
+
+inline void plotRuns(const std::string &folder, const std::map<std::string, OwscRecord> &runs)
+{
+    const std::map<std::string, std::string> labels = {
+        {"WP04", "elevation at WP04 (m)"}, {"WP05", "elevation at WP05 (m)"}, {"WP12", "elevation at WP12 (m)"},
+        {"angle", "flap angle (deg, anticlockwise)"}, {"PS01", "pressure PS01 (Pa)"}, {"PS03", "pressure PS03 (Pa)"},
+        {"PS05", "pressure PS05 (Pa)"}, {"PS13", "pressure PS13 (Pa)"}, {"torque", "torque about the hinge (N m)"}};
+    for (const auto &[column, label] : labels)
+    {
+        SvgPlot plot("OWSC: " + column, "time (s)", label);
+        for (const auto &[kind, record] : runs)
+            plot.addLine(kind, record["time"], record[column]);
+        plot.write(folder + "/owsc_" + column + ".svg");
+    }
+}
+
+/** The bounds of --check, for each run. */
+inline bool checkFigures(const std::map<std::string, RunFigures> &figures, const RunSettings &s)
+{
+    bool ok = true;
+    const auto expect = [&](bool good, const std::string &what) {
+        if (!good)
+            std::cout << "  CHECK FAILED: " << what << "\n";
+        ok = ok && good;
+    };
+    for (const auto &[kind, f] : figures)
+    {
+        // The aim: the wave the run makes is the wave asked for.
+        expect(std::abs(f.wp04.height / s.wave_height - 1.0) <= 0.10, kind + ": WP04 height within 10 % of " + std::to_string(s.wave_height) + " m");
+        expect(std::abs(f.wp04.period / s.period - 1.0) <= 0.02, kind + ": WP04 period within 2 % of " + std::to_string(s.period) + " s");
+        expect(f.angle.periods >= 1, kind + ": at least one whole period of the flap's motion");
+        expect(f.lost == 0, kind + ": no particle lost");
+    }
+    return ok;
+}
+
+inline int run(int argc, char *argv[], const CaseSetup &setup)
+try
+{
+    RunOptions defaults;
+    defaults.resolution = setup.resolution;
+    defaults.output = "output/" + setup.name;
+    CommandLine command_line("OWSC: regular waves (H = 0.2 m, T = 2 s) on a hinged flap in Wei et al.'s wave tank "
+                             "(--resolution: particles across the flap's 0.12 m; 4 is dx = 0.03 m).", defaults);
+    bool check = false, dry_run = false, regenerate = false;
+    std::string initial = "both", inertia_about = "centre";
+    RunSettings settings;
+    settings.end_time = setup.end_time;
+    double c0_factor = 10.0;
+    FittingSettings fitting;
+    command_line.addOptions()                                                                               //
+        ("check", po::bool_switch(&check), "exit 1 unless wave height and period at WP04 and the flap's motion meet the bounds") //
+        ("dry-run", po::bool_switch(&dry_run), "print particle counts, memory and estimated steps, then exit")  //
+        ("initial", po::value(&initial)->default_value(initial), "initial particles: lattice, fitted or both")  //
+        ("end-time", po::value(&settings.end_time)->default_value(settings.end_time), "end time, s (settling included)") //
+        ("settle", po::value(&settings.settle)->default_value(settings.settle), "settling before the waves, s") //
+        ("sample", po::value(&settings.sample)->default_value(settings.sample), "output interval, s")          //
+        ("wave-height", po::value(&settings.wave_height)->default_value(settings.wave_height), "target wave height, m") //
+        ("period", po::value(&settings.period)->default_value(settings.period), "wave period, s")               //
+        ("ramp", po::bool_switch(&settings.ramp), "ramp the piston's stroke in over the first period")          //
+        ("inertia-about", po::value(&inertia_about)->default_value(inertia_about),
+         "the axis the flap's 1.84 kg m^2 is about: centre (of mass, at the flap's centroid) or hinge")        //
+        ("pto-damping", po::value(&settings.flap.damping)->default_value(0.0), "linear damping on the hinge, N m s") //
+        ("c0-factor", po::value(&c0_factor)->default_value(c0_factor), "c0 / sqrt(g depth)")                   //
+        ("relax-steps", po::value(&fitting.relax_steps)->default_value(fitting.relax_steps), "relaxation steps of the body-fitted particles") //
+        ("regenerate", po::bool_switch(&regenerate), "relax the body-fitted particles again even if their files exist");
+    if (!command_line.parse(argc, argv))
+        return 0;
+    const RunOptions &run = command_line.options();
+    fitting.regenerate = regenerate, fitting.seed = run.seed;
+    if (initial != "lattice" && initial != "fitted" && initial != "both")
+        throw InputError("--initial must be lattice, fitted or both, not '" + initial + "'");
+    if (inertia_about != "centre" && inertia_about != "hinge")
+        throw InputError("--inertia-about must be centre or hinge, not '" + inertia_about + "'");
+    settings.flap.inertia_about_hinge = inertia_about == "hinge";
+    if (run.resolution < 3)
+        throw InputError("--resolution " + std::to_string(run.resolution) +
+                         " puts fewer than 3 particles across the flap's thickness; the flap's wall condition needs 3");
+    if (!(settings.settle >= 0.0) || !(settings.end_time > settings.settle) || !(settings.sample > 0.0) ||
+        !(settings.sample <= settings.end_time) || fitting.relax_steps < 0)
+        throw InputError("--end-time must exceed --settle >= 0, --sample be in (0, --end-time], --relax-steps >= 0");
+    hingedFlap(settings.flap); // the mass properties, before anything runs
+
+    const OwscGeometry geometry(OwscGeometry::flap_thickness / run.resolution);
+    PistonWaveMakerSettings wave;
+    wave.wave_height = settings.wave_height, wave.period = settings.period, wave.depth = geometry.depth;
+    const PistonWaveMaker maker(wave);
+    requireMakeableWave(geometry, maker, settings.wave_height);
+    const Real c0 = c0_factor * std::sqrt(geometry.g * geometry.depth);
+
+    std::vector<InitialParticles> kinds;
+    if (initial != "fitted")
+        kinds.push_back(InitialParticles::lattice);
+    if (initial != "lattice")
+        kinds.push_back(InitialParticles::fitted);
+    std::map<std::string, OwscRecord> records;
+    std::map<std::string, RunFigures> figures;
+    for (const InitialParticles kind : kinds)
+    {
+        OwscBodies bodies(geometry, c0, 1.0e-3, run.threads);
+        bodies.system.setOutputFolder(run.output);
+        const std::string folder = run.output + "/fitted_particles_dx" + std::to_string(geometry.dx);
+        if (dry_run)
+        {
+            for (SPHBody *body : bodies.particleBodies())
+                generateLatticeParticles(*body);
+        }
+        else
+            bodies.generate(kind, folder, fitting);
+        const std::size_t particles = bodies.water.particles().size() + bodies.solidParticles();
+        const Real h = OwscBodies::smoothing_ratio * geometry.dx;
+        const Real steps = settings.end_time * (c0 + std::sqrt(geometry.g * geometry.depth)) / (0.6 * h);
+        if (kind == kinds.front())
+            std::cout << setup.name << ": dx = " << geometry.dx << " m, " << bodies.water.particles().size() << " water and "
+                      << bodies.solidParticles() << " solid particles (flap " << bodies.flap.particles().size()
+                      << "), c0 = " << c0 << " m/s, piston stroke " << maker.stroke() << " m (k = " << maker.waveNumber()
+                      << " 1/m, L = " << maker.wavelength() << " m), about " << std::llround(steps) << " acoustic steps to "
+                      << settings.end_time << " s per run, about " << (6.0e6 + 600.0 * particles) / 1e6 << " MB\n";
+        if (dry_run)
+            return 0;
+        const std::string name = nameOf(kind);
+        records[name] = simulate(bodies, settings, bodies.system.outputPath(setup.name + "_" + name + ".csv"));
+        figures[name] = figuresOf(records[name], settings, bodies.water.particlesLost());
+        printFigures(name, figures[name], records[name], particles);
+    }
+    plotRuns(run.output, records);
+    if (figures.size() == 2)
+    {
+        const RunFigures &l = figures["lattice"], &f = figures["fitted"];
+        std::cout << std::setprecision(3) << "  lattice - fitted: WP04 height " << l.wp04.height - f.wp04.height
+                  << " m, flap amplitude " << 0.5 * (l.angle.height - f.angle.height) << " deg, phase " << l.phase - f.phase
+                  << " deg\n";
+    }
+    std::cout << "  peak memory " << peakResidentMemoryBytes() / 1e6 << " MB; output in " << run.output << "\n";
+    if (!check)
+        return 0;
+    return checkFigures(figures, settings) ? 0 : 1;
+}
+catch (const InputError &e)
+{
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+}
+catch (const std::exception &e)
+{
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+}
+} // namespace owsc

@@ -1,0 +1,160 @@
+// One run of the OWSC case on bodies already generated: 1 s of settling (the whole water damped,
+// the flap held), then the piston makes regular waves while the flap, a Simbody pin, turns under
+// the fluid's pressure and viscous load. Coupling per acoustic step, before the fluid's step:
+// piston to its prescribed position; the fluid's load on the flap (torque about the hinge) to
+// Simbody, which integrates over the same step; the flap's particles to the body's new state.
+// Recorded every `sample`: three wave probes, the flap's angle and angular velocity, the four
+// face sensors (moving with the flap), and the force and torque on it.
+#pragma once
+
+#include "damping_zone.h"
+#include "fluid_force_on_solid.h"
+#include "fluid_probe.h"
+#include "fluid_time_stepper.h"
+#include "free_surface_elevation.h"
+#include "hinged_rigid_body.h"
+#include "owsc_bodies.h"
+#include "piston_wave_maker.h"
+#include "prescribed_motion.h"
+#include "rigid_rotation_motion.h"
+#include "time_series_csv.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace owsc
+{
+/** The flap's mass properties: Wei et al. give 33.04 kg and 1.84 kg m^2 without saying about which
+ *  axis; the default takes it about the centre of mass, put at the flap's centroid. */
+struct FlapModel
+{
+    Real mass = 33.04;
+    Real inertia = 1.84;
+    bool inertia_about_hinge = false;
+    Vecd centre_of_mass = OwscGeometry::flapCentroid();
+    Real damping = 0.0; // N m s, a power take-off on the hinge
+};
+
+struct RunSettings
+{
+    Real settle = 1.0, end_time = 13.0, sample = 0.02; // s
+    Real wave_height = 0.2, period = 2.0;
+    bool ramp = false;
+    Real beach_rate = 5.0, settle_rate = 10.0; // 1/s, damping of the beach and of the settling water
+    FlapModel flap;
+};
+
+/** The time series of one run, column by column as in the CSV. */
+struct OwscRecord
+{
+    static inline const std::vector<std::string> columns = {"time", "WP04", "WP05", "WP12", "angle", "angular_velocity",
+                                                            "PS01", "PS03", "PS05", "PS13", "force_x", "force_y", "torque"};
+    std::vector<std::vector<Real>> values = std::vector<std::vector<Real>>(columns.size());
+    const std::vector<Real> &operator[](const std::string &name) const
+    {
+        return values[std::find(columns.begin(), columns.end(), name) - columns.begin()];
+    }
+    FluidStepStatistics statistics;
+    Real simbody_seconds = 0.0;
+};
+
+inline HingedBodyProperties hingedFlap(const FlapModel &model)
+{
+    HingedBodyProperties p;
+    p.mass = model.mass, p.centre_of_mass = model.centre_of_mass, p.hinge = Vecd(OwscGeometry::hinge_x, OwscGeometry::hinge_y);
+    p.damping = model.damping, p.gravity = OwscGeometry::g;
+    const Real arm2 = (p.centre_of_mass - p.hinge).squaredNorm();
+    p.inertia = model.inertia_about_hinge ? model.inertia - model.mass * arm2 : model.inertia;
+    if (!(p.inertia > 0.0))
+        throw InputError("flap: an inertia of " + std::to_string(model.inertia) + " kg m^2 about the hinge is less than m d^2 = " +
+                         std::to_string(model.mass * arm2) + " with the centre of mass given");
+    return p;
+}
+
+inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const std::string &csv_path)
+{
+    const OwscGeometry &g = bodies.geometry;
+    FluidBody &water = bodies.water;
+    bodies.initialize();
+    InnerRelation water_inner(water);
+    ContactRelation water_walls(water, {&bodies.tank, &bodies.piston, &bodies.flap});
+    ComplexRelation water_complex(water_inner, water_walls);
+    FluidTimeStepperOptions options;
+    options.gravity = Vecd(0.0, -g.g);
+    options.reference_speed = std::sqrt(g.g * g.depth);
+    FluidTimeStepper stepper(water_complex, options);
+
+    // Settling: the whole water damped; then a numerical beach over the last 5 m.
+    const BoxShape everywhere("Everywhere", g.domain().lower, g.domain().upper);
+    BodyPartByParticle all_water(water, "AllWater", everywhere);
+    SimpleDynamics<DampingZone> settling(all_water, settings.settle_rate);
+    const BoxShape beach_box("Beach", Vecd(g.length - g.beach_length, g.domain().lower[1]), g.domain().upper);
+    BodyPartByCell beach(water, "Beach", beach_box);
+    SimpleDynamics<DampingZone> beach_damping(beach, settings.beach_rate, 0, g.length - g.beach_length, g.length);
+    stepper.addAdvectionStepAction([&](Real time, Real dt) {
+        if (time < settings.settle)
+            settling.exec(dt);
+        beach_damping.exec(dt);
+    });
+
+    PistonWaveMakerSettings wave;
+    wave.wave_height = settings.wave_height, wave.period = settings.period, wave.depth = g.depth, wave.g = g.g;
+    wave.start = settings.settle, wave.ramp = settings.ramp;
+    const PistonWaveMaker maker(wave);
+    BodyPartByParticle plate(bodies.piston, "Plate", everywhere);
+    SimpleDynamics<PrescribedMotion> piston_motion(plate, maker.motionFunction());
+
+    HingedRigidBody hinge(hingedFlap(settings.flap));
+    SimpleDynamics<RigidRotationMotion> flap_motion(bodies.flap, g.hinge());
+    FluidForceOnSolid flap_load(bodies.flap, water);
+    const Real width = Dimensions == 2 ? g.flap_width : 1.0; // a 2-D load is per metre of width
+    bool released = false;
+    Real simbody_seconds = 0.0;
+    stepper.addAcousticStepAction([&](Real end, Real dt) {
+        piston_motion.setTime(end);
+        piston_motion.exec();
+        bodies.piston.updateCellLinkedList();
+        if (end <= settings.settle)
+            return;
+        if (!released)
+            hinge.setState(end - dt, 0.0, 0.0), released = true;
+        const FluidLoad load = flap_load.measure(g.hinge());
+        const auto start = std::chrono::steady_clock::now();
+        hinge.setLoad(width * load.force(), width * load.torque);
+        hinge.advance(dt);
+        simbody_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        flap_motion.setState({hinge.angle(), hinge.angularVelocity(), hinge.angularAcceleration()});
+        flap_motion.exec();
+        bodies.flap.updateCellLinkedList();
+    });
+
+    const FreeSurfaceElevation wp04(water, Vecd(3.99, 0.0)), wp05(water, Vecd(7.02, 0.0)), wp12(water, Vecd(8.82, 0.0));
+    ContactRelation sensors_water(bodies.sensors, {&water});
+    InteractionDynamics<PressureProbe> face_pressure(sensors_water, "Pressure");
+    const std::vector<Vecd> sensors_at_rest = bodies.sensors.particles().positions();
+
+    TimeSeriesCsv csv(csv_path, OwscRecord::columns);
+    OwscRecord record;
+    const long samples = std::lround(std::floor(settings.end_time / settings.sample + 1e-9));
+    for (long k = 0; k <= samples; ++k)
+    {
+        stepper.advanceTo(std::min<Real>(k * settings.sample, settings.end_time));
+        water.updateCellLinkedList(); // the probes read the particles where they are now
+        for (std::size_t s = 0; s < sensors_at_rest.size(); ++s)
+            bodies.sensors.particles().positions()[s] = flap_motion.transform(sensors_at_rest[s]);
+        face_pressure.exec();
+        const FluidLoad load = flap_load.measure(g.hinge());
+        std::vector<Real> row = {stepper.time(), wp04.measure() - g.depth, wp05.measure() - g.depth, wp12.measure() - g.depth,
+                                 flap_motion.state().angle * 180.0 / M_PI, flap_motion.state().angular_velocity};
+        for (std::size_t s = 0; s < sensors_at_rest.size(); ++s)
+            row.push_back(face_pressure.value(s));
+        row.insert(row.end(), {width * load.force()[0], width * load.force()[1], width * load.torque[2]});
+        csv.writeRow(row);
+        for (std::size_t c = 0; c < row.size(); ++c)
+            record.values[c].push_back(row[c]);
+    }
+    record.statistics = stepper.statistics();
+    record.simbody_seconds = simbody_seconds;
+    return record;
+}
+} // namespace owsc

@@ -1,0 +1,59 @@
+// Linear wave-maker theory for the OWSC tank (h = 0.691 m, T = 2 s, H = 0.2 m): the dispersion
+// relation's root and Biesel's piston stroke, against values worked by hand, and the piston's
+// velocity and acceleration as the derivatives of its displacement.
+#include "piston_wave_maker.h"
+#include "bodyfit_error.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace bodyfit;
+
+TEST(PistonWaveMaker, WaveNumberSolvesTheDispersionRelation)
+{
+    for (const Real depth : {0.05, 0.691, 50.0})
+    {
+        const Real omega = M_PI, k = waveNumber(omega, depth, 9.81);
+        EXPECT_NEAR(9.81 * k * std::tanh(k * depth), omega * omega, 1e-12);
+    }
+    // The OWSC tank: k = 1.365 1/m, L = 4.60 m.
+    EXPECT_NEAR(waveNumber(M_PI, 0.691, 9.81), 1.365, 0.0005);
+    EXPECT_THROW(waveNumber(0.0, 1.0, 9.81), InputError);
+    EXPECT_THROW(waveNumber(1.0, -1.0, 9.81), InputError);
+}
+
+TEST(PistonWaveMaker, BieselStrokeForTheOwscWave)
+{
+    PistonWaveMakerSettings settings;
+    settings.wave_height = 0.2, settings.period = 2.0, settings.depth = 0.691;
+    const PistonWaveMaker maker(settings);
+    EXPECT_NEAR(maker.wavelength(), 4.60, 0.005);
+    // 2 (cosh 1.887 - 1) / (sinh 1.887 + 1.887) = 0.928, S = H / 0.928 = 0.2155 m.
+    EXPECT_NEAR(maker.heightToStroke(), 0.928, 0.001);
+    EXPECT_NEAR(maker.stroke(), 0.2155, 0.0005);
+    // Shallow water: H / S -> kh, the piston pushes the whole column.
+    settings.depth = 0.01;
+    EXPECT_NEAR(PistonWaveMaker(settings).heightToStroke() / (waveNumber(M_PI, 0.01, 9.81) * 0.01), 1.0, 1e-3);
+}
+
+TEST(PistonWaveMaker, VelocityAndAccelerationAreTheDisplacementsDerivatives)
+{
+    PistonWaveMakerSettings settings;
+    settings.wave_height = 0.2, settings.period = 2.0, settings.depth = 0.691, settings.start = 1.0;
+    for (const bool ramp : {false, true})
+    {
+        settings.ramp = ramp;
+        const PistonWaveMaker maker(settings);
+        EXPECT_EQ(maker.motion(0.5).displacement[0], 0.0);
+        const Real h = 1e-5;
+        for (const Real t : {1.3, 2.2, 3.7})
+        {
+            const RigidMotionState before = maker.motion(t - h), now = maker.motion(t), after = maker.motion(t + h);
+            EXPECT_NEAR(now.velocity[0], (after.displacement[0] - before.displacement[0]) / (2 * h), 1e-8);
+            EXPECT_NEAR(now.acceleration[0], (after.velocity[0] - before.velocity[0]) / (2 * h), 1e-7);
+        }
+        // After the ramp, the full amplitude S/2 at a quarter period.
+        EXPECT_NEAR(maker.motion(1.0 + 4.5).displacement[0], 0.5 * maker.stroke(), 1e-12);
+    }
+}
