@@ -29,9 +29,9 @@ TEST(PistonWaveMaker, BieselStrokeForTheOwscWave)
     settings.wave_height = 0.2, settings.period = 2.0, settings.depth = 0.691;
     const PistonWaveMaker maker(settings);
     EXPECT_NEAR(maker.wavelength(), 4.60, 0.005);
-    // 2 (cosh 1.887 - 1) / (sinh 1.887 + 1.887) = 0.928, S = H / 0.928 = 0.2155 m.
-    EXPECT_NEAR(maker.heightToStroke(), 0.928, 0.001);
-    EXPECT_NEAR(maker.stroke(), 0.2155, 0.0005);
+    // 2kh = 1.8870: 2 (cosh 2kh - 1) / (sinh 2kh + 2kh) = 4.7511 / 5.1111 = 0.9296, S = H / 0.9296 = 0.2151 m.
+    EXPECT_NEAR(maker.heightToStroke(), 0.9296, 0.0002);
+    EXPECT_NEAR(maker.stroke(), 0.2151, 0.0001);
     // Shallow water: H / S -> kh, the piston pushes the whole column.
     settings.depth = 0.01;
     EXPECT_NEAR(PistonWaveMaker(settings).heightToStroke() / (waveNumber(M_PI, 0.01, 9.81) * 0.01), 1.0, 1e-3);

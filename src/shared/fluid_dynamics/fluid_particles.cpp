@@ -1,10 +1,17 @@
 #include "fluid_particles.h"
 #include "weakly_compressible_fluid.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bodyfit
 {
+namespace
+{
+void atRest(std::vector<Real> &values) { std::fill(values.begin(), values.end(), 0.0); }
+void atRest(std::vector<Vecd> &values) { std::fill(values.begin(), values.end(), Vecd::Zero()); }
+} // namespace
+
 void initializeFluidParticles(SPHBody &fluid)
 {
     const auto &material = fluid.material<WeaklyCompressibleFluid>();
@@ -14,11 +21,12 @@ void initializeFluidParticles(SPHBody &fluid)
     const Real rho0 = material.referenceDensity();
     auto &mass = particles.registerVariable<Real>("Mass", 0.0);
     auto &density = particles.registerVariable<Real>("Density", rho0);
-    particles.registerVariable<Real>("Pressure", 0.0);
-    particles.registerVariable<Real>("DensityChangeRate", 0.0);
-    particles.registerVariable<Vecd>("Velocity", Vecd::Zero());
-    particles.registerVariable<Vecd>("Acceleration", Vecd::Zero());
-    particles.registerVariable<Vecd>("PriorAcceleration", Vecd::Zero());
+    // At rest whatever ran before: relaxation leaves its own "Acceleration" behind.
+    atRest(particles.registerVariable<Real>("Pressure", 0.0));
+    atRest(particles.registerVariable<Real>("DensityChangeRate", 0.0));
+    atRest(particles.registerVariable<Vecd>("Velocity", Vecd::Zero()));
+    atRest(particles.registerVariable<Vecd>("Acceleration", Vecd::Zero()));
+    atRest(particles.registerVariable<Vecd>("PriorAcceleration", Vecd::Zero()));
     const auto &volume = particles.volumes();
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
@@ -36,8 +44,8 @@ void initializeWallParticles(SPHBody &wall)
     BaseParticles &particles = wall.particles();
     if (particles.size() == 0)
         throw InputError("wall body '" + wall.name() + "' has no particles");
-    particles.registerVariable<Vecd>("Velocity", Vecd::Zero());
-    particles.registerVariable<Vecd>("Acceleration", Vecd::Zero());
+    atRest(particles.registerVariable<Vecd>("Velocity", Vecd::Zero()));
+    atRest(particles.registerVariable<Vecd>("Acceleration", Vecd::Zero()));
     auto &normal = particles.registerVariable<Vecd>("NormalDirection", Vecd::Zero());
     const auto &positions = particles.positions();
     // The exact shape's normal where it knows one: the level set's is undefined near the middle

@@ -1,2 +1,18 @@
 add_executable(test_2d_owsc owsc_2d.cpp)
 target_link_libraries(test_2d_owsc PRIVATE bodyfit2d)
+# CI: dx = 0.04 m (3 particles across the flap), 1 s settling and 12 s of waves, lattice and
+# body-fitted; bounds in owsc_case.h (checkFigures).
+add_test(NAME owsc_2d COMMAND test_2d_owsc --resolution 3 --check --threads 2 --output ${CMAKE_CURRENT_BINARY_DIR}/output)
+set_tests_properties(owsc_2d PROPERTIES LABELS "case;regression;fluid" TIMEOUT 900)
+# The coupling in still water: the flap, held upright by buoyancy, stays at rest.
+add_test(NAME owsc_2d_still_water COMMAND test_2d_owsc --resolution 3 --wave-height 0 --end-time 4 --initial fitted
+         --check --threads 2 --output ${CMAKE_CURRENT_BINARY_DIR}/still)
+set_tests_properties(owsc_2d_still_water PROPERTIES LABELS "case;fluid" TIMEOUT 600)
+add_test(NAME owsc_2d_dry_run COMMAND test_2d_owsc --dry-run)
+set_tests_properties(owsc_2d_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "10008 water and 2864 solid particles")
+add_test(NAME owsc_2d_flap_too_thin COMMAND test_2d_owsc --resolution 2 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
+set_tests_properties(owsc_2d_flap_too_thin PROPERTIES PASS_REGULAR_EXPRESSION "error: --resolution 2 puts fewer than 3 particles across")
+add_test(NAME owsc_2d_breaking_wave COMMAND test_2d_owsc --wave-height 0.45 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
+set_tests_properties(owsc_2d_breaking_wave PROPERTIES PASS_REGULAR_EXPRESSION "error: wave maker: waves 0.450000 m high break before the flap")
+set_tests_properties(owsc_2d_dry_run owsc_2d_flap_too_thin owsc_2d_breaking_wave
+                     PROPERTIES LABELS "case;fluid")

@@ -28,10 +28,12 @@ struct CaseSetup
 
 struct RunFigures
 {
-    PeriodicFigures wp04, angle;
+    PeriodicFigures wp00, wp04, angle;
     Real phase = NAN; // of the angle behind WP04, degrees
     std::map<std::string, Real> pressure_peak;
     std::size_t lost = 0;
+    Real largest_angle = 0.0; // |angle| over the run, degrees
+    int resolution = 0;
 };
 
 inline RunFigures figuresOf(const OwscRecord &r, const RunSettings &s, std::size_t lost)
@@ -42,20 +44,27 @@ inline RunFigures figuresOf(const OwscRecord &r, const RunSettings &s, std::size
     const Real wp04_from = s.settle + 3.99 / groupVelocity(omega, OwscGeometry::depth, g) + s.period;
     const Real flap_depth = OwscGeometry::depth - OwscGeometry::bed(OwscGeometry::flap_front);
     const Real flap_from = s.settle + OwscGeometry::flap_front / groupVelocity(omega, flap_depth, g) + s.period;
+    const Real wp00_from = s.settle + maker_probe_x / groupVelocity(omega, OwscGeometry::depth, g) + s.period;
     RunFigures f;
+    // Before the flap's reflection is back at WP00 (at the group velocity, there and back).
+    const Real reflection_back = flap_from - s.period + (OwscGeometry::flap_front - maker_probe_x) / groupVelocity(omega, flap_depth, g);
+    f.wp00 = periodicFigures(r["time"], r["WP00"], wp00_from, std::min<Real>(s.end_time, reflection_back), s.period);
     f.wp04 = periodicFigures(r["time"], r["WP04"], wp04_from, s.end_time, s.period);
     f.angle = periodicFigures(r["time"], r["angle"], flap_from, s.end_time, s.period);
     f.phase = phaseLagDegrees(r["time"], r["WP04"], r["angle"], omega, f.angle.start, f.angle.end);
     for (const FlapSensor &sensor : flap_sensors)
         f.pressure_peak[sensor.name] = periodicFigures(r["time"], r[sensor.name], flap_from, s.end_time, s.period).peak;
     f.lost = lost;
+    for (const Real a : r["angle"])
+        f.largest_angle = std::max(f.largest_angle, std::abs(a));
     return f;
 }
 
 inline void printFigures(const std::string &kind, const RunFigures &f, const OwscRecord &r, std::size_t particles)
 {
     const FluidStepStatistics &st = r.statistics;
-    std::cout << std::setprecision(4) << "  " << kind << ": WP04 height " << f.wp04.height << " m, period " << f.wp04.period
+    std::cout << std::setprecision(4) << "  " << kind << ": WP00 height " << f.wp00.height << " m (" << f.wp00.periods
+              << " periods before reflections), WP04 height " << f.wp04.height << " m, period " << f.wp04.period
               << " s (" << f.wp04.periods << " periods from " << f.wp04.start << " s); flap amplitude "
               << 0.5 * f.angle.height << " deg, phase behind WP04 " << f.phase << " deg (" << f.angle.periods
               << " periods)\n    pressure peaks";
@@ -69,7 +78,7 @@ inline void printFigures(const std::string &kind, const RunFigures &f, const Ows
 inline void plotRuns(const std::string &folder, const std::map<std::string, OwscRecord> &runs)
 {
     const std::map<std::string, std::string> labels = {
-        {"WP04", "elevation at WP04 (m)"}, {"WP05", "elevation at WP05 (m)"}, {"WP12", "elevation at WP12 (m)"},
+        {"WP00", "elevation 1 m from the piston (m)"}, {"WP04", "elevation at WP04 (m)"}, {"WP05", "elevation at WP05 (m)"}, {"WP12", "elevation at WP12 (m)"},
         {"angle", "flap angle (deg, anticlockwise)"}, {"PS01", "pressure PS01 (Pa)"}, {"PS03", "pressure PS03 (Pa)"},
         {"PS05", "pressure PS05 (Pa)"}, {"PS13", "pressure PS13 (Pa)"}, {"torque", "torque about the hinge (N m)"}};
     for (const auto &[column, label] : labels)
@@ -92,11 +101,25 @@ inline bool checkFigures(const std::map<std::string, RunFigures> &figures, const
     };
     for (const auto &[kind, f] : figures)
     {
-        // The aim: the wave the run makes is the wave asked for.
-        expect(std::abs(f.wp04.height / s.wave_height - 1.0) <= 0.10, kind + ": WP04 height within 10 % of " + std::to_string(s.wave_height) + " m");
-        expect(std::abs(f.wp04.period / s.period - 1.0) <= 0.02, kind + ": WP04 period within 2 % of " + std::to_string(s.period) + " s");
-        expect(f.angle.periods >= 1, kind + ": at least one whole period of the flap's motion");
         expect(f.lost == 0, kind + ": no particle lost");
+        if (s.wave_height == 0.0)
+        {
+            // Still water: the flap, held upright by its buoyancy, stays at rest; at rest means its
+            // top (0.48 m above the hinge) moves less than a quarter spacing.
+            const Real at_rest = 0.25 * OwscGeometry::flap_thickness / f.resolution / OwscGeometry::flap_height * 180.0 / M_PI;
+            expect(f.largest_angle <= at_rest, kind + ": flap at rest in still water (largest angle " +
+                                                   std::to_string(f.largest_angle) + " deg, bound " + std::to_string(at_rest) + ")");
+            continue;
+        }
+        // The piston makes the wave linear theory asks for (Biesel's stroke is exact to first
+        // order in H / L; 10 % covers the second-order terms and the near-field), at its period.
+        expect(std::abs(f.wp00.height / s.wave_height - 1.0) <= 0.10, kind + ": WP00 height within 10 % of " + std::to_string(s.wave_height) + " m");
+        expect(std::abs(f.wp04.period / s.period - 1.0) <= 0.02, kind + ": WP04 period within 2 % of " + std::to_string(s.period) + " s");
+        // A forced flap swings at the forcing period, and visibly; 5 %, as CI's window holds
+        // only the first periods after the waves reach the flap, while its free response (at
+        // its own natural period) still decays.
+        expect(f.angle.periods >= 1 && std::abs(f.angle.period / s.period - 1.0) <= 0.05, kind + ": flap period within 5 % of the wave's");
+        expect(0.5 * f.angle.height >= 5.0, kind + ": flap amplitude at least 5 deg");
     }
     return ok;
 }
@@ -124,6 +147,8 @@ try
         ("sample", po::value(&settings.sample)->default_value(settings.sample), "output interval, s")          //
         ("wave-height", po::value(&settings.wave_height)->default_value(settings.wave_height), "target wave height, m") //
         ("period", po::value(&settings.period)->default_value(settings.period), "wave period, s")               //
+        ("snapshot-interval", po::value(&settings.snapshot_interval)->default_value(0.0),
+         "seconds between VTP snapshots of every body, with a .pvd for ParaView (0: none)")              //
         ("ramp", po::bool_switch(&settings.ramp), "ramp the piston's stroke in over the first period")          //
         ("inertia-about", po::value(&inertia_about)->default_value(inertia_about),
          "the axis the flap's 1.84 kg m^2 is about: centre (of mass, at the flap's centroid) or hinge")        //
@@ -144,8 +169,8 @@ try
         throw InputError("--resolution " + std::to_string(run.resolution) +
                          " puts fewer than 3 particles across the flap's thickness; the flap's wall condition needs 3");
     if (!(settings.settle >= 0.0) || !(settings.end_time > settings.settle) || !(settings.sample > 0.0) ||
-        !(settings.sample <= settings.end_time) || fitting.relax_steps < 0)
-        throw InputError("--end-time must exceed --settle >= 0, --sample be in (0, --end-time], --relax-steps >= 0");
+        !(settings.sample <= settings.end_time) || fitting.relax_steps < 0 || !(settings.snapshot_interval >= 0.0))
+        throw InputError("--end-time must exceed --settle >= 0, --sample be in (0, --end-time], --relax-steps and --snapshot-interval >= 0");
     hingedFlap(settings.flap); // the mass properties, before anything runs
 
     const OwscGeometry geometry(OwscGeometry::flap_thickness / run.resolution);
@@ -186,8 +211,10 @@ try
         if (dry_run)
             return 0;
         const std::string name = nameOf(kind);
-        records[name] = simulate(bodies, settings, bodies.system.outputPath(setup.name + "_" + name + ".csv"));
+        records[name] = simulate(bodies, settings, bodies.system.outputPath(setup.name + "_" + name + ".csv"),
+                                 run.output + "/snapshots_" + name);
         figures[name] = figuresOf(records[name], settings, bodies.water.particlesLost());
+        figures[name].resolution = run.resolution;
         printFigures(name, figures[name], records[name], particles);
     }
     plotRuns(run.output, records);

@@ -3,7 +3,8 @@
 // the fluid's pressure and viscous load. Coupling per acoustic step, before the fluid's step:
 // piston to its prescribed position; the fluid's load on the flap (torque about the hinge) to
 // Simbody, which integrates over the same step; the flap's particles to the body's new state.
-// Recorded every `sample`: three wave probes, the flap's angle and angular velocity, the four
+// Recorded every `sample`: the paper's three wave probes and one 1 m from the piston (WP00: the
+// wave the maker makes, past its evanescent near field), the flap's angle and angular velocity, the four
 // face sensors (moving with the flap), and the force and torque on it.
 #pragma once
 
@@ -17,10 +18,12 @@
 #include "piston_wave_maker.h"
 #include "prescribed_motion.h"
 #include "rigid_rotation_motion.h"
+#include "snapshot_series.h"
 #include "time_series_csv.h"
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 
 namespace owsc
 {
@@ -41,13 +44,17 @@ struct RunSettings
     Real wave_height = 0.2, period = 2.0;
     bool ramp = false;
     Real beach_rate = 5.0, settle_rate = 10.0; // 1/s, damping of the beach and of the settling water
+    Real snapshot_interval = 0.0;              // s between VTP snapshots (0: none)
     FlapModel flap;
 };
+
+/** WP00, the probe of the wave the piston makes: about 1.5 depths from it. */
+constexpr Real maker_probe_x = 1.0;
 
 /** The time series of one run, column by column as in the CSV. */
 struct OwscRecord
 {
-    static inline const std::vector<std::string> columns = {"time", "WP04", "WP05", "WP12", "angle", "angular_velocity",
+    static inline const std::vector<std::string> columns = {"time", "WP00", "WP04", "WP05", "WP12", "angle", "angular_velocity",
                                                             "PS01", "PS03", "PS05", "PS13", "force_x", "force_y", "torque"};
     std::vector<std::vector<Real>> values = std::vector<std::vector<Real>>(columns.size());
     const std::vector<Real> &operator[](const std::string &name) const
@@ -71,7 +78,8 @@ inline HingedBodyProperties hingedFlap(const FlapModel &model)
     return p;
 }
 
-inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const std::string &csv_path)
+inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const std::string &csv_path,
+                           const std::string &snapshot_folder)
 {
     const OwscGeometry &g = bodies.geometry;
     FluidBody &water = bodies.water;
@@ -128,11 +136,14 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
         bodies.flap.updateCellLinkedList();
     });
 
-    const FreeSurfaceElevation wp04(water, Vecd(3.99, 0.0)), wp05(water, Vecd(7.02, 0.0)), wp12(water, Vecd(8.82, 0.0));
+    const FreeSurfaceElevation wp00(water, Vecd(maker_probe_x, 0.0)), wp04(water, Vecd(3.99, 0.0)), wp05(water, Vecd(7.02, 0.0)), wp12(water, Vecd(8.82, 0.0));
     ContactRelation sensors_water(bodies.sensors, {&water});
     InteractionDynamics<PressureProbe> face_pressure(sensors_water, "Pressure");
     const std::vector<Vecd> sensors_at_rest = bodies.sensors.particles().positions();
 
+    std::unique_ptr<SnapshotSeries> snapshots;
+    if (settings.snapshot_interval > 0.0)
+        snapshots = std::make_unique<SnapshotSeries>(bodies.particleBodies(), snapshot_folder, settings.snapshot_interval);
     TimeSeriesCsv csv(csv_path, OwscRecord::columns);
     OwscRecord record;
     const long samples = std::lround(std::floor(settings.end_time / settings.sample + 1e-9));
@@ -144,12 +155,14 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
             bodies.sensors.particles().positions()[s] = flap_motion.transform(sensors_at_rest[s]);
         face_pressure.exec();
         const FluidLoad load = flap_load.measure(g.hinge());
-        std::vector<Real> row = {stepper.time(), wp04.measure() - g.depth, wp05.measure() - g.depth, wp12.measure() - g.depth,
+        std::vector<Real> row = {stepper.time(), wp00.measure() - g.depth, wp04.measure() - g.depth, wp05.measure() - g.depth, wp12.measure() - g.depth,
                                  flap_motion.state().angle * 180.0 / M_PI, flap_motion.state().angular_velocity};
         for (std::size_t s = 0; s < sensors_at_rest.size(); ++s)
             row.push_back(face_pressure.value(s));
         row.insert(row.end(), {width * load.force()[0], width * load.force()[1], width * load.torque[2]});
         csv.writeRow(row);
+        if (snapshots)
+            snapshots->writeIfDue(stepper.time());
         for (std::size_t c = 0; c < row.size(); ++c)
             record.values[c].push_back(row[c]);
     }
