@@ -10,3 +10,7 @@ target_link_libraries(bench_fluid PRIVATE bodyfit2d)
 add_executable(bench_fluid_3d bench_fluid.cpp)
 target_include_directories(bench_fluid_3d PRIVATE ${PROJECT_SOURCE_DIR}/tests/2d_examples/test_2d_dambreak)
 target_link_libraries(bench_fluid_3d PRIVATE bodyfit)
+# The 2-D OWSC case's time stepping (its bodies and simulate() from the case's headers).
+add_executable(bench_owsc bench_owsc.cpp)
+target_include_directories(bench_owsc PRIVATE ${PROJECT_SOURCE_DIR}/tests/2d_examples/test_2d_owsc)
+target_link_libraries(bench_owsc PRIVATE bodyfit2d)

@@ -1,0 +1,64 @@
+// OWSC benchmark: the lattice run of tests/2d_examples/test_2d_owsc (the case's own bodies and
+// simulate(), dx = 0.03 m by default: the paper's spacing and SPHinXsys's 2-D OWSC case) with 1
+// and 2 threads. Reports the wall time of the time stepping (set-up and output excluded, as in
+// SPHinXsys's figure), acoustic particle-steps per second over all particles, the share of the
+// wall time Simbody takes, and the peak resident bytes per particle.
+#include "memory_estimate.h"
+#include "owsc_simulation.h"
+
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+using namespace owsc;
+namespace po = boost::program_options;
+
+int main(int argc, char *argv[])
+try
+{
+    int resolution = 4;
+    double end_time = 13.0;
+    std::string thread_list = "1,2", output = "output/bench_owsc";
+    po::options_description options("bench_owsc: the 2-D OWSC case's time stepping, timed");
+    options.add_options()("help", "this text")                                                                    //
+        ("resolution", po::value(&resolution)->default_value(resolution), "particles across the flap (4: dx = 0.03 m)") //
+        ("end-time", po::value(&end_time)->default_value(end_time), "physical seconds (1 of settling)")           //
+        ("threads", po::value(&thread_list)->default_value(thread_list), "thread counts, comma-separated")        //
+        ("output", po::value(&output)->default_value(output), "folder for the runs' CSV files");
+    po::variables_map values;
+    po::store(po::parse_command_line(argc, argv, options), values);
+    po::notify(values);
+    if (values.count("help"))
+    {
+        std::cout << options << "\n";
+        return 0;
+    }
+    if (resolution < 3 || !(end_time > 1.0))
+        throw InputError("--resolution must be at least 3 and --end-time above the 1 s of settling");
+    std::filesystem::create_directories(output);
+    std::stringstream threads_in(thread_list);
+    for (std::string item; std::getline(threads_in, item, ',');)
+    {
+        const int threads = std::stoi(item);
+        const OwscGeometry geometry(OwscGeometry::flap_thickness / resolution);
+        OwscBodies bodies(geometry, 10.0 * std::sqrt(geometry.g * geometry.depth), 1.0e-3, threads);
+        for (SPHBody *body : bodies.particleBodies())
+            generateLatticeParticles(*body);
+        RunSettings settings;
+        settings.end_time = end_time;
+        const OwscRecord record = simulate(bodies, settings, output + "/owsc_" + item + "_threads.csv", "");
+        const double particles = double(bodies.water.particles().size() + bodies.solidParticles());
+        const FluidStepStatistics &st = record.statistics;
+        std::cout << std::setprecision(4) << threads << " thread(s): " << particles << " particles, " << st.acoustic_steps
+                  << " acoustic steps to " << end_time << " s in " << st.seconds << " s wall ("
+                  << particles * st.acoustic_steps / st.seconds << " particle-steps/s), Simbody "
+                  << 100.0 * record.simbody_seconds / st.seconds << " %, peak "
+                  << peakResidentMemoryBytes() / particles << " bytes per particle\n";
+    }
+    return 0;
+}
+catch (const std::exception &e)
+{
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+}
