@@ -28,7 +28,7 @@ struct PeriodicFigures
 inline PeriodicFigures periodicFigures(const std::vector<Real> &t, const std::vector<Real> &v, Real t0, Real t1, Real T)
 {
     PeriodicFigures f;
-    f.periods = static_cast<int>(std::floor((t1 - t0) / T + 1e-9));
+    f.periods = std::max(0, static_cast<int>(std::floor((t1 - t0) / T + 1e-9)));
     if (f.periods < 1)
         return f;
     f.end = t1, f.start = t1 - f.periods * T;
@@ -40,6 +40,8 @@ inline PeriodicFigures periodicFigures(const std::vector<Real> &t, const std::ve
         for (std::size_t i = 0; i < t.size(); ++i)
             if (t[i] >= f.start + k * T - 1e-9 && t[i] <= f.start + (k + 1) * T + 1e-9 && std::isfinite(v[i]))
                 low = std::min(low, v[i]), high = std::max(high, v[i]), mean += v[i], ++count;
+        if (!(high >= low))
+            return PeriodicFigures{}; // a period without data: no figures
         height_sum += high - low;
         f.peak = std::isfinite(f.peak) ? std::max(f.peak, high) : high;
     }

@@ -12,6 +12,7 @@
 #include "weakly_compressible_fluid.h"
 
 #include <filesystem>
+#include <memory>
 #include <iostream>
 
 namespace owsc
@@ -49,19 +50,35 @@ class OwscBodies
           water(system, "Water", levelSet(g.waterShape()), smoothing_ratio),
           tank(system, "Tank", levelSet(g.tankShape()), smoothing_ratio),
           piston(system, "Piston", levelSet(g.pistonShape()), smoothing_ratio),
-          flap(system, "Flap", levelSet(g.flapShape()), smoothing_ratio),
           sensors(system, "FlapSensors", nullptr, smoothing_ratio)
     {
         system.setThreads(threads);
+        if (g.flap)
+            flap_ = std::make_unique<SolidBody>(system, "Flap", levelSet(g.flapShape()), smoothing_ratio);
         water.setMaterial(std::make_shared<WeaklyCompressibleFluid>("water", g.rho0, c0, viscosity));
-        for (SolidBody *solid : {&tank, &piston, &flap})
+        for (SolidBody *solid : solids())
             solid->setMaterial(std::make_shared<RigidSolid>("wall", g.rho0));
-        sensors.particles().resize(flap_sensors.size());
-        for (std::size_t k = 0; k < flap_sensors.size(); ++k)
+        sensors.particles().resize(g.flap ? flap_sensors.size() : 0);
+        for (std::size_t k = 0; k < sensors.particles().size(); ++k)
             sensors.particles().positions()[k] = Vecd(g.flap_front, g.depth + flap_sensors[k].y);
     }
 
-    std::vector<SPHBody *> particleBodies() { return {&water, &tank, &piston, &flap}; }
+    /** The flap; nullptr in the empty tank. */
+    SolidBody *flap() { return flap_.get(); }
+    std::vector<SolidBody *> solids()
+    {
+        std::vector<SolidBody *> all = {&tank, &piston};
+        if (flap_)
+            all.push_back(flap_.get());
+        return all;
+    }
+    std::vector<SPHBody *> particleBodies()
+    {
+        std::vector<SPHBody *> all = {&water};
+        for (SolidBody *solid : solids())
+            all.push_back(solid);
+        return all;
+    }
 
     /** Lattice particles, or body-fitted ones from `folder` (made there first when missing). */
     void generate(InitialParticles kind, const std::string &folder, const FittingSettings &fitting)
@@ -96,21 +113,25 @@ class OwscBodies
     void initialize()
     {
         initializeFluidParticles(water);
-        for (SolidBody *solid : {&tank, &piston, &flap})
+        for (SolidBody *solid : solids())
             initializeWallParticles(*solid);
     }
-    std::size_t solidParticles() const
+    std::size_t solidParticles()
     {
-        return tank.particles().size() + piston.particles().size() + flap.particles().size();
+        std::size_t count = 0;
+        for (SolidBody *solid : solids())
+            count += solid->particles().size();
+        return count;
     }
 
     OwscGeometry geometry;
     SPHSystem system;
     FluidBody water;
-    SolidBody tank, piston, flap;
+    SolidBody tank, piston;
     ObserverBody sensors;
 
   private:
+    std::unique_ptr<SolidBody> flap_;
     std::shared_ptr<LevelSetShape> levelSet(std::shared_ptr<PolygonShape> shape) const
     {
         return std::make_shared<LevelSetShape>(shape, geometry.dx);

@@ -11,6 +11,7 @@
 #include "owsc_simulation.h"
 #include "svg_plot.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -65,11 +66,14 @@ inline void printFigures(const std::string &kind, const RunFigures &f, const Ows
     const FluidStepStatistics &st = r.statistics;
     std::cout << std::setprecision(4) << "  " << kind << ": WP00 height " << f.wp00.height << " m (" << f.wp00.periods
               << " periods before reflections), WP04 height " << f.wp04.height << " m, period " << f.wp04.period
-              << " s (" << f.wp04.periods << " periods from " << f.wp04.start << " s); flap amplitude "
-              << 0.5 * f.angle.height << " deg, phase behind WP04 " << f.phase << " deg (" << f.angle.periods
-              << " periods)\n    pressure peaks";
-    for (const auto &[name, peak] : f.pressure_peak)
-        std::cout << " " << name << " " << peak << " Pa";
+              << " s (" << f.wp04.periods << " periods from " << f.wp04.start << " s)";
+    if (std::isfinite(f.angle.height))
+    {
+        std::cout << "; flap amplitude " << 0.5 * f.angle.height << " deg, phase behind WP04 " << f.phase << " deg ("
+                  << f.angle.periods << " periods)\n    pressure peaks";
+        for (const auto &[name, peak] : f.pressure_peak)
+            std::cout << " " << name << " " << peak << " Pa";
+    }
     std::cout << "\n    " << st.advection_steps << " advection and " << st.acoustic_steps << " acoustic steps, " << st.seconds
               << " s wall (Simbody " << r.simbody_seconds << " s), " << double(particles) * st.acoustic_steps / st.seconds
               << " particle-steps/s (all particles), " << f.lost << " particles lost\n";
@@ -83,6 +87,12 @@ inline void plotRuns(const std::string &folder, const std::map<std::string, Owsc
         {"PS05", "pressure PS05 (Pa)"}, {"PS13", "pressure PS13 (Pa)"}, {"torque", "torque about the hinge (N m)"}};
     for (const auto &[column, label] : labels)
     {
+        const auto finite = [&](const auto &run) {
+            const std::vector<Real> &v = run.second[column];
+            return std::any_of(v.begin(), v.end(), [](Real x) { return std::isfinite(x); });
+        };
+        if (!std::any_of(runs.begin(), runs.end(), finite))
+            continue; // the flap's signals in the empty tank
         SvgPlot plot("OWSC: " + column, "time (s)", label);
         for (const auto &[kind, record] : runs)
             plot.addLine(kind, record["time"], record[column]);
@@ -91,7 +101,7 @@ inline void plotRuns(const std::string &folder, const std::map<std::string, Owsc
 }
 
 /** The bounds of --check, for each run. */
-inline bool checkFigures(const std::map<std::string, RunFigures> &figures, const RunSettings &s)
+inline bool checkFigures(const std::map<std::string, RunFigures> &figures, const RunSettings &s, bool with_flap)
 {
     bool ok = true;
     const auto expect = [&](bool good, const std::string &what) {
@@ -102,6 +112,8 @@ inline bool checkFigures(const std::map<std::string, RunFigures> &figures, const
     for (const auto &[kind, f] : figures)
     {
         expect(f.lost == 0, kind + ": no particle lost");
+        if (!with_flap)
+            continue;
         if (s.wave_height == 0.0)
         {
             // Still water: the flap, held upright by its buoyancy, stays at rest; at rest means its
@@ -132,7 +144,7 @@ try
     defaults.output = "output/" + setup.name;
     CommandLine command_line("OWSC: regular waves (H = 0.2 m, T = 2 s) on a hinged flap in Wei et al.'s wave tank "
                              "(--resolution: particles across the flap's 0.12 m; 4 is dx = 0.03 m).", defaults);
-    bool check = false, dry_run = false, regenerate = false;
+    bool check = false, dry_run = false, regenerate = false, no_flap = false;
     std::string initial = "both", inertia_about = "centre";
     RunSettings settings;
     settings.end_time = setup.end_time;
@@ -149,6 +161,7 @@ try
         ("period", po::value(&settings.period)->default_value(settings.period), "wave period, s")               //
         ("snapshot-interval", po::value(&settings.snapshot_interval)->default_value(0.0),
          "seconds between VTP snapshots of every body, with a .pvd for ParaView (0: none)")              //
+        ("no-flap", po::bool_switch(&no_flap), "the empty tank (no flap, no base): the incident waves alone") //
         ("ramp", po::bool_switch(&settings.ramp), "ramp the piston's stroke in over the first period")          //
         ("inertia-about", po::value(&inertia_about)->default_value(inertia_about),
          "the axis the flap's 1.84 kg m^2 is about: centre (of mass, at the flap's centroid) or hinge")        //
@@ -173,7 +186,7 @@ try
         throw InputError("--end-time must exceed --settle >= 0, --sample be in (0, --end-time], --relax-steps and --snapshot-interval >= 0");
     hingedFlap(settings.flap); // the mass properties, before anything runs
 
-    const OwscGeometry geometry(OwscGeometry::flap_thickness / run.resolution);
+    const OwscGeometry geometry(OwscGeometry::flap_thickness / run.resolution, !no_flap);
     PistonWaveMakerSettings wave;
     wave.wave_height = settings.wave_height, wave.period = settings.period, wave.depth = geometry.depth;
     const PistonWaveMaker maker(wave);
@@ -191,7 +204,8 @@ try
     {
         OwscBodies bodies(geometry, c0, 1.0e-3, run.threads);
         bodies.system.setOutputFolder(run.output);
-        const std::string folder = run.output + "/fitted_particles_dx" + std::to_string(geometry.dx);
+        const std::string folder =
+            run.output + "/fitted_particles_dx" + std::to_string(geometry.dx) + (no_flap ? "_no_flap" : "");
         if (dry_run)
         {
             for (SPHBody *body : bodies.particleBodies())
@@ -204,8 +218,8 @@ try
         const Real steps = settings.end_time * (c0 + std::sqrt(geometry.g * geometry.depth)) / (0.6 * h);
         if (kind == kinds.front())
             std::cout << setup.name << ": dx = " << geometry.dx << " m, " << bodies.water.particles().size() << " water and "
-                      << bodies.solidParticles() << " solid particles (flap " << bodies.flap.particles().size()
-                      << "), c0 = " << c0 << " m/s, piston stroke " << maker.stroke() << " m (k = " << maker.waveNumber()
+                      << bodies.solidParticles() << " solid particles (flap "
+                      << (bodies.flap() ? bodies.flap()->particles().size() : 0) << "), c0 = " << c0 << " m/s, piston stroke " << maker.stroke() << " m (k = " << maker.waveNumber()
                       << " 1/m, L = " << maker.wavelength() << " m), about " << std::llround(steps) << " acoustic steps to "
                       << settings.end_time << " s per run, about " << (6.0e6 + 600.0 * particles) / 1e6 << " MB\n";
         if (dry_run)
@@ -228,7 +242,7 @@ try
     std::cout << "  peak memory " << peakResidentMemoryBytes() / 1e6 << " MB; output in " << run.output << "\n";
     if (!check)
         return 0;
-    return checkFigures(figures, settings) ? 0 : 1;
+    return checkFigures(figures, settings, !no_flap) ? 0 : 1;
 }
 catch (const InputError &e)
 {

@@ -16,8 +16,9 @@ using namespace bodyfit;
 
 struct OwscGeometry
 {
-    explicit OwscGeometry(Real spacing)
-        : dx(spacing), wall(4.0 * spacing),
+    /** with_flap false: the empty tank (no flap, no base), for the incident waves. */
+    explicit OwscGeometry(Real spacing, bool with_flap = true)
+        : dx(spacing), wall(4.0 * spacing), flap(with_flap),
           // The lattice puts the flap's faces on cell faces, and the piston's face on the cell
           // face at or just behind x = 0 (within dx of it).
           origin_x(flap_front - cellsBelow(flap_front + floor_start, spacing) * spacing),
@@ -29,7 +30,9 @@ struct OwscGeometry
     static constexpr Real flap_front = 7.86, flap_thickness = 0.12, flap_height = 0.48, flap_width = 1.04;
     static constexpr Real hinge_x = 7.92, hinge_y = 0.315, bottom_radius = 0.06, base_bottom = 0.155;
     static constexpr Real beach_length = 5.0; // the damping zone at the far end
-    Real dx, wall, origin_x, piston_x;
+    Real dx, wall;
+    bool flap;
+    Real origin_x, piston_x;
 
     static Real cellsBelow(Real distance, Real dx) { return std::ceil(distance / dx - 1e-9); }
     Vecd hinge() const { return Vecd(hinge_x, hinge_y); }
@@ -80,6 +83,8 @@ struct OwscGeometry
         std::vector<Vecd> outline = bedProfile(piston_x, 0.0);
         outline.emplace_back(length, depth);
         outline.emplace_back(piston_x, depth);
+        if (!flap)
+            return std::make_shared<PolygonShape>("Water", outline);
         const PolygonShape water("WaterOutline", outline);
         const auto less_flap = PolygonShape::subtract("WaterLessFlap", water, *flapShape());
         const auto hinge_block = PolygonShape::rectangle("HingeBlock", Vecd(flap_front, base_bottom - dx),
@@ -95,6 +100,8 @@ struct OwscGeometry
         outline.emplace_back(length + wall, bed(length) - wall);
         const std::vector<Vecd> below = bedProfile(origin_x - wall, -wall);
         outline.insert(outline.end(), below.rbegin(), below.rend());
+        if (!flap)
+            return std::make_shared<PolygonShape>("Tank", outline);
         const PolygonShape tank("TankOutline", outline);
         const auto base = PolygonShape::rectangle("Base", Vecd(flap_front, base_bottom - 0.5 * wall),
                                                   Vecd(flap_front + flap_thickness, hinge_y - bottom_radius));

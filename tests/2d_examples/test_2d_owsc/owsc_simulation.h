@@ -85,7 +85,10 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
     FluidBody &water = bodies.water;
     bodies.initialize();
     InnerRelation water_inner(water);
-    ContactRelation water_walls(water, {&bodies.tank, &bodies.piston, &bodies.flap});
+    std::vector<SPHBody *> walls;
+    for (SolidBody *solid : bodies.solids())
+        walls.push_back(solid);
+    ContactRelation water_walls(water, walls);
     ComplexRelation water_complex(water_inner, water_walls);
     FluidTimeStepperOptions options;
     options.gravity = Vecd(0.0, -g.g);
@@ -112,9 +115,16 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
     BodyPartByParticle plate(bodies.piston, "Plate", everywhere);
     SimpleDynamics<PrescribedMotion> piston_motion(plate, maker.motionFunction());
 
+    // The flap and its sensors; the empty tank has neither.
+    SolidBody *flap = bodies.flap();
     HingedRigidBody hinge(hingedFlap(settings.flap));
-    SimpleDynamics<RigidRotationMotion> flap_motion(bodies.flap, g.hinge());
-    FluidForceOnSolid flap_load(bodies.flap, water);
+    std::unique_ptr<SimpleDynamics<RigidRotationMotion>> flap_motion;
+    std::unique_ptr<FluidForceOnSolid> flap_load;
+    if (flap)
+    {
+        flap_motion = std::make_unique<SimpleDynamics<RigidRotationMotion>>(*flap, g.hinge());
+        flap_load = std::make_unique<FluidForceOnSolid>(*flap, water);
+    }
     const Real width = Dimensions == 2 ? g.flap_width : 1.0; // a 2-D load is per metre of width
     bool released = false;
     Real simbody_seconds = 0.0;
@@ -122,18 +132,18 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
         piston_motion.setTime(end);
         piston_motion.exec();
         bodies.piston.updateCellLinkedList();
-        if (end <= settings.settle)
+        if (!flap || end <= settings.settle)
             return;
         if (!released)
             hinge.setState(end - dt, 0.0, 0.0), released = true;
-        const FluidLoad load = flap_load.measure(g.hinge());
+        const FluidLoad load = flap_load->measure(g.hinge());
         const auto start = std::chrono::steady_clock::now();
         hinge.setLoad(width * load.force(), width * load.torque);
         hinge.advance(dt);
         simbody_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        flap_motion.setState({hinge.angle(), hinge.angularVelocity(), hinge.angularAcceleration()});
-        flap_motion.exec();
-        bodies.flap.updateCellLinkedList();
+        flap_motion->setState({hinge.angle(), hinge.angularVelocity(), hinge.angularAcceleration()});
+        flap_motion->exec();
+        flap->updateCellLinkedList();
     });
 
     const FreeSurfaceElevation wp00(water, Vecd(maker_probe_x, 0.0)), wp04(water, Vecd(3.99, 0.0)), wp05(water, Vecd(7.02, 0.0)), wp12(water, Vecd(8.82, 0.0));
@@ -151,15 +161,20 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
     {
         stepper.advanceTo(std::min<Real>(k * settings.sample, settings.end_time));
         water.updateCellLinkedList(); // the probes read the particles where they are now
-        for (std::size_t s = 0; s < sensors_at_rest.size(); ++s)
-            bodies.sensors.particles().positions()[s] = flap_motion.transform(sensors_at_rest[s]);
-        face_pressure.exec();
-        const FluidLoad load = flap_load.measure(g.hinge());
-        std::vector<Real> row = {stepper.time(), wp00.measure() - g.depth, wp04.measure() - g.depth, wp05.measure() - g.depth, wp12.measure() - g.depth,
-                                 flap_motion.state().angle * 180.0 / M_PI, flap_motion.state().angular_velocity};
-        for (std::size_t s = 0; s < sensors_at_rest.size(); ++s)
-            row.push_back(face_pressure.value(s));
-        row.insert(row.end(), {width * load.force()[0], width * load.force()[1], width * load.torque[2]});
+        std::vector<Real> row = {stepper.time(), wp00.measure() - g.depth, wp04.measure() - g.depth,
+                                 wp05.measure() - g.depth, wp12.measure() - g.depth};
+        if (flap)
+        {
+            for (std::size_t s = 0; s < sensors_at_rest.size(); ++s)
+                bodies.sensors.particles().positions()[s] = flap_motion->transform(sensors_at_rest[s]);
+            face_pressure.exec();
+            const FluidLoad load = flap_load->measure(g.hinge());
+            row.insert(row.end(), {flap_motion->state().angle * 180.0 / M_PI, flap_motion->state().angular_velocity});
+            for (std::size_t s = 0; s < sensors_at_rest.size(); ++s)
+                row.push_back(face_pressure.value(s));
+            row.insert(row.end(), {width * load.force()[0], width * load.force()[1], width * load.torque[2]});
+        }
+        row.resize(OwscRecord::columns.size(), NAN); // no flap: its columns are NaN
         csv.writeRow(row);
         if (snapshots)
             snapshots->writeIfDue(stepper.time());
