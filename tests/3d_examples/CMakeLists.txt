@@ -24,3 +24,4 @@ add_test(NAME heart_case_resolution
 set_tests_properties(heart_case_resolution PROPERTIES LABELS "case;regression")
 bodyfit_add_cad_case(stent_ps test_3d_stent_ps/stent_ps.cpp)
 bodyfit_add_cad_case(stent_cypher test_3d_stent_cypher/stent_cypher.cpp)
+add_subdirectory(test_3d_owsc)

@@ -1,4 +1,5 @@
 add_executable(test_2d_owsc owsc_2d.cpp)
+target_include_directories(test_2d_owsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_2d_owsc PRIVATE bodyfit2d)
 # CI: dx = 0.04 m (3 particles across the flap), 1 s settling and 12 s of waves, lattice and
 # body-fitted; bounds in owsc_case.h (checkFigures).

@@ -7,7 +7,7 @@
 
 #include "fluid_particles.h"
 #include "multi_body_relaxation.h"
-#include "owsc_geometry.h"
+#include <owsc_shapes.h> // the dimension's own, found on the case's include path
 #include "rigid_solid.h"
 #include "weakly_compressible_fluid.h"
 
@@ -24,13 +24,15 @@ enum class InitialParticles
 };
 inline std::string nameOf(InitialParticles kind) { return kind == InitialParticles::lattice ? "lattice" : "fitted"; }
 
-/** The paper's sensors on the front face (Table 2), y from the still-water level. */
+/** The paper's sensors on the front face (Table 2), y from the still-water level, z from the
+ *  flap's centre (3-D only). */
 struct FlapSensor
 {
     std::string name;
-    Real y;
+    Real y, z;
 };
-inline const std::vector<FlapSensor> flap_sensors = {{"PS01", -0.046}, {"PS03", 0.050}, {"PS05", -0.300}, {"PS13", 0.025}};
+inline const std::vector<FlapSensor> flap_sensors = {
+    {"PS01", -0.046, -0.468}, {"PS03", 0.050, 0.364}, {"PS05", -0.300, 0.364}, {"PS13", 0.025, 0.052}};
 
 struct FittingSettings
 {
@@ -47,20 +49,20 @@ class OwscBodies
 
     OwscBodies(const OwscGeometry &g, Real c0, Real viscosity, int threads)
         : geometry(g), system(g.domain(), g.dx),
-          water(system, "Water", levelSet(g.waterShape()), smoothing_ratio),
-          tank(system, "Tank", levelSet(g.tankShape()), smoothing_ratio),
-          piston(system, "Piston", levelSet(g.pistonShape()), smoothing_ratio),
+          water(system, "Water", levelSet(OwscShapes{g}.waterShape()), smoothing_ratio),
+          tank(system, "Tank", levelSet(OwscShapes{g}.tankShape()), smoothing_ratio),
+          piston(system, "Piston", levelSet(OwscShapes{g}.pistonShape()), smoothing_ratio),
           sensors(system, "FlapSensors", nullptr, smoothing_ratio)
     {
         system.setThreads(threads);
         if (g.flap)
-            flap_ = std::make_unique<SolidBody>(system, "Flap", levelSet(g.flapShape()), smoothing_ratio);
+            flap_ = std::make_unique<SolidBody>(system, "Flap", levelSet(OwscShapes{g}.flapShape()), smoothing_ratio);
         water.setMaterial(std::make_shared<WeaklyCompressibleFluid>("water", g.rho0, c0, viscosity));
         for (SolidBody *solid : solids())
             solid->setMaterial(std::make_shared<RigidSolid>("wall", g.rho0));
         sensors.particles().resize(g.flap ? flap_sensors.size() : 0);
         for (std::size_t k = 0; k < sensors.particles().size(); ++k)
-            sensors.particles().positions()[k] = Vecd(g.flap_front, g.depth + flap_sensors[k].y);
+            sensors.particles().positions()[k] = g.point(g.flap_front, g.depth + flap_sensors[k].y, flap_sensors[k].z);
     }
 
     /** The flap; nullptr in the empty tank. */
@@ -132,7 +134,7 @@ class OwscBodies
 
   private:
     std::unique_ptr<SolidBody> flap_;
-    std::shared_ptr<LevelSetShape> levelSet(std::shared_ptr<PolygonShape> shape) const
+    std::shared_ptr<LevelSetShape> levelSet(std::shared_ptr<const Shape> shape) const
     {
         return std::make_shared<LevelSetShape>(shape, geometry.dx);
     }

@@ -20,6 +20,10 @@ namespace owsc
 {
 namespace po = boost::program_options;
 
+/** Particle-steps per second on 2 cores, for --dry-run's time: the 2-D case measured by bench_owsc,
+ *  the 3-D fluid by bench_fluid_3d. */
+constexpr double steps_per_second = Dimensions == 2 ? 2.2e6 : 1.0e6;
+
 struct CaseSetup
 {
     std::string name;
@@ -114,6 +118,12 @@ inline bool checkFigures(const std::map<std::string, RunFigures> &figures, const
         expect(f.lost == 0, kind + ": no particle lost");
         if (!with_flap)
             continue;
+        if (f.angle.periods == 0 && s.wave_height > 0.0)
+        {
+            // A run shorter than a period of the flap's (CI's 3-D smoke): it moves, and stays finite.
+            expect(f.largest_angle > 0.0 && std::isfinite(f.largest_angle), kind + ": the flap moves");
+            continue;
+        }
         if (s.wave_height == 0.0)
         {
             // Still water: the flap, held upright by its buoyancy, stays at rest; at rest means its
@@ -144,7 +154,7 @@ try
     defaults.output = "output/" + setup.name;
     CommandLine command_line("OWSC: regular waves (H = 0.2 m, T = 2 s) on a hinged flap in Wei et al.'s wave tank "
                              "(--resolution: particles across the flap's 0.12 m; 4 is dx = 0.03 m).", defaults);
-    bool check = false, dry_run = false, regenerate = false, no_flap = false;
+    bool check = false, dry_run = false, regenerate = false, no_flap = false, allow_thin_flap = false;
     std::string initial = "both", inertia_about = "centre";
     RunSettings settings;
     settings.end_time = setup.end_time;
@@ -161,6 +171,8 @@ try
         ("period", po::value(&settings.period)->default_value(settings.period), "wave period, s")               //
         ("snapshot-interval", po::value(&settings.snapshot_interval)->default_value(0.0),
          "seconds between VTP snapshots of every body, with a .pvd for ParaView (0: none)")              //
+        ("allow-thin-flap", po::bool_switch(&allow_thin_flap),
+         "run with fewer than 3 particles across the flap (a coarse 3-D run): its wall condition is then marginal") //
         ("no-flap", po::bool_switch(&no_flap), "the empty tank (no flap, no base): the incident waves alone") //
         ("ramp", po::bool_switch(&settings.ramp), "ramp the piston's stroke in over the first period")          //
         ("inertia-about", po::value(&inertia_about)->default_value(inertia_about),
@@ -178,9 +190,9 @@ try
     if (inertia_about != "centre" && inertia_about != "hinge")
         throw InputError("--inertia-about must be centre or hinge, not '" + inertia_about + "'");
     settings.flap.inertia_about_hinge = inertia_about == "hinge";
-    if (run.resolution < 3)
+    if (run.resolution < 3 && !(allow_thin_flap && run.resolution >= 2))
         throw InputError("--resolution " + std::to_string(run.resolution) +
-                         " puts fewer than 3 particles across the flap's thickness; the flap's wall condition needs 3");
+                         " puts fewer than 3 particles across the flap's thickness; the flap's wall condition needs 3 (2 with --allow-thin-flap)");
     if (!(settings.settle >= 0.0) || !(settings.end_time > settings.settle) || !(settings.sample > 0.0) ||
         !(settings.sample <= settings.end_time) || fitting.relax_steps < 0 || !(settings.snapshot_interval >= 0.0))
         throw InputError("--end-time must exceed --settle >= 0, --sample be in (0, --end-time], --relax-steps and --snapshot-interval >= 0");
@@ -221,7 +233,8 @@ try
                       << bodies.solidParticles() << " solid particles (flap "
                       << (bodies.flap() ? bodies.flap()->particles().size() : 0) << "), c0 = " << c0 << " m/s, piston stroke " << maker.stroke() << " m (k = " << maker.waveNumber()
                       << " 1/m, L = " << maker.wavelength() << " m), about " << std::llround(steps) << " acoustic steps to "
-                      << settings.end_time << " s per run, about " << (6.0e6 + 600.0 * particles) / 1e6 << " MB\n";
+                      << settings.end_time << " s per run, about " << (6.0e6 + 600.0 * particles) / 1e6 << " MB, about "
+                      << std::llround(steps * particles / steps_per_second / 60.0) << " min per run on 2 cores\n";
         if (dry_run)
             return 0;
         const std::string name = nameOf(kind);

@@ -68,7 +68,7 @@ struct OwscRecord
 inline HingedBodyProperties hingedFlap(const FlapModel &model)
 {
     HingedBodyProperties p;
-    p.mass = model.mass, p.centre_of_mass = model.centre_of_mass, p.hinge = Vecd(OwscGeometry::hinge_x, OwscGeometry::hinge_y);
+    p.mass = model.mass, p.centre_of_mass = model.centre_of_mass, p.hinge = OwscGeometry::hinge();
     p.damping = model.damping, p.gravity = OwscGeometry::g;
     const Real arm2 = (p.centre_of_mass - p.hinge).squaredNorm();
     p.inertia = model.inertia_about_hinge ? model.inertia - model.mass * arm2 : model.inertia;
@@ -91,7 +91,7 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
     ContactRelation water_walls(water, walls);
     ComplexRelation water_complex(water_inner, water_walls);
     FluidTimeStepperOptions options;
-    options.gravity = Vecd(0.0, -g.g);
+    options.gravity = -g.g * Vecd::Unit(1);
     options.reference_speed = std::sqrt(g.g * g.depth);
     FluidTimeStepper stepper(water_complex, options);
 
@@ -99,7 +99,9 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
     const BoxShape everywhere("Everywhere", g.domain().lower, g.domain().upper);
     BodyPartByParticle all_water(water, "AllWater", everywhere);
     SimpleDynamics<DampingZone> settling(all_water, settings.settle_rate);
-    const BoxShape beach_box("Beach", Vecd(g.length - g.beach_length, g.domain().lower[1]), g.domain().upper);
+    Vecd beach_lower = g.domain().lower;
+    beach_lower[0] = g.length - g.beach_length;
+    const BoxShape beach_box("Beach", beach_lower, g.domain().upper);
     BodyPartByCell beach(water, "Beach", beach_box);
     SimpleDynamics<DampingZone> beach_damping(beach, settings.beach_rate, 0, g.length - g.beach_length, g.length);
     stepper.addAdvectionStepAction([&](Real time, Real dt) {
@@ -146,7 +148,9 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
         flap->updateCellLinkedList();
     });
 
-    const FreeSurfaceElevation wp00(water, Vecd(maker_probe_x, 0.0)), wp04(water, Vecd(3.99, 0.0)), wp05(water, Vecd(7.02, 0.0)), wp12(water, Vecd(8.82, 0.0));
+    const int up = 1; // y, in 2-D and 3-D
+    const FreeSurfaceElevation wp00(water, g.point(maker_probe_x, 0.0), up), wp04(water, g.point(3.99, 0.0), up),
+        wp05(water, g.point(7.02, 0.0), up), wp12(water, g.point(8.82, 0.0), up);
     ContactRelation sensors_water(bodies.sensors, {&water});
     InteractionDynamics<PressureProbe> face_pressure(sensors_water, "Pressure");
     const std::vector<Vecd> sensors_at_rest = bodies.sensors.particles().positions();
