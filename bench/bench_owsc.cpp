@@ -46,7 +46,7 @@ try
             generateLatticeParticles(*body);
         RunSettings settings;
         settings.end_time = end_time;
-        const OwscRecord record = simulate(bodies, settings, output + "/owsc_" + item + "_threads.csv", "");
+        const OwscRecord record = simulate(bodies, settings, output + "/owsc_" + item + "_threads.csv", "", "");
         const double particles = double(bodies.water.particles().size() + bodies.solidParticles());
         const FluidStepStatistics &st = record.statistics;
         std::cout << std::setprecision(4) << threads << " thread(s): " << particles << " particles, " << st.acoustic_steps

@@ -130,3 +130,26 @@ TEST(RigidRotationMotion, ParticlesTurnRigidlyAboutThePivot)
     }
     EXPECT_NEAR((motion.transform(Vecd(1.0, 0.0)) - Vecd(0.0, 1.0)).norm(), 0.0, 1e-12);
 }
+
+TEST(HingedRigidBody, ARestartedBodyContinuesBitForBit)
+{
+    const auto run = [](HingedRigidBody &body, int steps, int first) {
+        for (int k = first; k < first + steps; ++k)
+        {
+            body.setLoad(Vecd(3.0, -1.0), Eigen::Vector3d(0.0, 0.0, std::sin(0.01 * k)));
+            // Steps of varying size, as the fluid's, and a sliver where an output time cuts one short.
+            body.advance(k % 50 == 49 ? 1.0e-7 : 1.0e-3 * (1.0 + 0.1 * std::cos(0.7 * k)));
+            body.angularAcceleration();
+        }
+    };
+    HingedRigidBody straight(pendulum()), first(pendulum()), resumed(pendulum());
+    straight.setState(0.0, 0.3, 0.0), first.setState(0.0, 0.3, 0.0);
+    run(straight, 400, 0);
+    run(first, 200, 0);
+    resumed.setState(first.time(), first.angle(), first.angularVelocity());
+    run(resumed, 200, 200);
+    EXPECT_EQ(resumed.time(), straight.time());
+    EXPECT_EQ(resumed.angle(), straight.angle());
+    EXPECT_EQ(resumed.angularVelocity(), straight.angularVelocity());
+    EXPECT_GT(std::abs(straight.angle() - 0.3), 0.01); // it moved
+}

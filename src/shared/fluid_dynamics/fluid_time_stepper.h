@@ -58,6 +58,14 @@ class FluidTimeStepper
      *  fluid breaks down. */
     void advanceTo(Real end_time);
 
+    /** Continues a run from a restart: its time and its counts so far (the sorting schedule
+     *  follows the advection steps). */
+    void resume(Real time, const FluidStepStatistics &statistics)
+    {
+        time_ = time;
+        statistics_ = statistics;
+    }
+
     Real time() const { return time_; }
     const FluidStepStatistics &statistics() const { return statistics_; }
     const FluidTimeStepperOptions &options() const { return options_; }

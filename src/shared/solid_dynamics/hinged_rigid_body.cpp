@@ -55,7 +55,7 @@ struct HingedRigidBody::Simbody
             SimTK::Force::MobilityLinearDamper(forces, pin, SimTK::MobilizerUIndex(0), p.damping);
         system.realizeTopology();
         SimTK::State state = system.getDefaultState();
-        integrator.setAccuracy(1e-9);
+        integrator.setAllowInterpolation(false);
         integrator.initialize(state);
         inertia_about_hinge = about_hinge.getMoments()[2];
     }
@@ -93,6 +93,10 @@ void HingedRigidBody::advance(Real dt)
     const Real end = integrator.getTime() + dt;
     try
     {
+        // One Runge-Kutta-Merson step of exactly dt, without error control: the coupling's step
+        // is far shorter than the body's time scales, and a step that depends only on the state
+        // lets a restarted run continue bit for bit.
+        integrator.setFixedStepSize(dt);
         while (integrator.getTime() < end * (1.0 - 1e-14))
             integrator.stepTo(end);
     }

@@ -17,3 +17,7 @@ add_test(NAME owsc_2d_breaking_wave COMMAND test_2d_owsc --wave-height 0.45 --ou
 set_tests_properties(owsc_2d_breaking_wave PROPERTIES PASS_REGULAR_EXPRESSION "error: wave maker: waves 0.450000 m high break before the flap")
 set_tests_properties(owsc_2d_dry_run owsc_2d_flap_too_thin owsc_2d_breaking_wave
                      PROPERTIES LABELS "case;fluid")
+# A run continued from its restart file matches the run straight through.
+add_test(NAME owsc_2d_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:test_2d_owsc>
+         ${CMAKE_CURRENT_BINARY_DIR}/restart)
+set_tests_properties(owsc_2d_restart PROPERTIES LABELS "case;fluid" TIMEOUT 600)

@@ -174,6 +174,9 @@ try
         ("allow-thin-flap", po::bool_switch(&allow_thin_flap),
          "run with fewer than 3 particles across the flap (a coarse 3-D run): its wall condition is then marginal") //
         ("no-flap", po::bool_switch(&no_flap), "the empty tank (no flap, no base): the incident waves alone") //
+        ("restart-interval", po::value(&settings.restart_interval)->default_value(0.0),
+         "seconds between restart files <output>/<case>_<initial>.restart (0: none)")                     //
+        ("resume", po::bool_switch(&settings.resume), "continue each run from its restart file")          //
         ("ramp", po::bool_switch(&settings.ramp), "ramp the piston's stroke in over the first period")          //
         ("inertia-about", po::value(&inertia_about)->default_value(inertia_about),
          "the axis the flap's 1.84 kg m^2 is about: centre (of mass, at the flap's centroid) or hinge")        //
@@ -194,8 +197,9 @@ try
         throw InputError("--resolution " + std::to_string(run.resolution) +
                          " puts fewer than 3 particles across the flap's thickness; the flap's wall condition needs 3 (2 with --allow-thin-flap)");
     if (!(settings.settle >= 0.0) || !(settings.end_time > settings.settle) || !(settings.sample > 0.0) ||
-        !(settings.sample <= settings.end_time) || fitting.relax_steps < 0 || !(settings.snapshot_interval >= 0.0))
-        throw InputError("--end-time must exceed --settle >= 0, --sample be in (0, --end-time], --relax-steps and --snapshot-interval >= 0");
+        !(settings.sample <= settings.end_time) || fitting.relax_steps < 0 || !(settings.snapshot_interval >= 0.0) ||
+        !(settings.restart_interval >= 0.0))
+        throw InputError("--end-time must exceed --settle >= 0, --sample be in (0, --end-time], --relax-steps, --snapshot-interval and --restart-interval >= 0");
     hingedFlap(settings.flap); // the mass properties, before anything runs
 
     const OwscGeometry geometry(OwscGeometry::flap_thickness / run.resolution, !no_flap);
@@ -239,7 +243,7 @@ try
             return 0;
         const std::string name = nameOf(kind);
         records[name] = simulate(bodies, settings, bodies.system.outputPath(setup.name + "_" + name + ".csv"),
-                                 run.output + "/snapshots_" + name);
+                                 run.output + "/snapshots_" + name, bodies.system.outputPath(setup.name + "_" + name + ".restart"));
         figures[name] = figuresOf(records[name], settings, bodies.water.particlesLost());
         figures[name].resolution = run.resolution;
         printFigures(name, figures[name], records[name], particles);

@@ -18,11 +18,15 @@
 #include "piston_wave_maker.h"
 #include "prescribed_motion.h"
 #include "rigid_rotation_motion.h"
+#include "restart_file.h"
 #include "snapshot_series.h"
 #include "time_series_csv.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <memory>
 
 namespace owsc
@@ -45,6 +49,8 @@ struct RunSettings
     bool ramp = false;
     Real beach_rate = 5.0, settle_rate = 10.0; // 1/s, damping of the beach and of the settling water
     Real snapshot_interval = 0.0;              // s between VTP snapshots (0: none)
+    Real restart_interval = 0.0;               // s between restart files (0: none)
+    bool resume = false;                       // continue from the restart file
     FlapModel flap;
 };
 
@@ -78,8 +84,27 @@ inline HingedBodyProperties hingedFlap(const FlapModel &model)
     return p;
 }
 
+/** The rows of an earlier run's CSV up to `time` (a resumed run's record starts with them). */
+inline void readRecord(const std::string &csv_path, Real time, OwscRecord &record)
+{
+    std::ifstream in(csv_path);
+    std::string line;
+    std::getline(in, line); // the header
+    while (std::getline(in, line))
+    {
+        std::vector<Real> row;
+        std::stringstream cells(line);
+        for (std::string cell; std::getline(cells, cell, ',');)
+            row.push_back(std::strtod(cell.c_str(), nullptr));
+        if (row.size() != OwscRecord::columns.size() || row[0] > time)
+            break;
+        for (std::size_t c = 0; c < row.size(); ++c)
+            record.values[c].push_back(row[c]);
+    }
+}
+
 inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const std::string &csv_path,
-                           const std::string &snapshot_folder)
+                           const std::string &snapshot_folder, const std::string &restart_path)
 {
     const OwscGeometry &g = bodies.geometry;
     FluidBody &water = bodies.water;
@@ -158,10 +183,50 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
     std::unique_ptr<SnapshotSeries> snapshots;
     if (settings.snapshot_interval > 0.0)
         snapshots = std::make_unique<SnapshotSeries>(bodies.particleBodies(), snapshot_folder, settings.snapshot_interval);
-    TimeSeriesCsv csv(csv_path, OwscRecord::columns);
     OwscRecord record;
+    long first_sample = 0;
+    if (settings.resume)
+    {
+        // Everything a run carries between steps: the particles (with the piston's and the
+        // flap's positions), the stepper's time and counts, the flap's Simbody state.
+        const RestartState state = readRestartFile(restart_path, bodies.system);
+        FluidStepStatistics counts;
+        counts.advection_steps = state.counter("advection_steps"), counts.acoustic_steps = state.counter("acoustic_steps");
+        counts.list_builds = state.counter("list_builds");
+        counts.particle_acoustic_steps = state.value("particle_acoustic_steps"), counts.seconds = state.value("seconds");
+        stepper.resume(state.time, counts);
+        released = state.counter("flap_released") != 0;
+        if (flap && released)
+        {
+            hinge.setState(state.value("flap_time"), state.value("flap_angle"), state.value("flap_angular_velocity"));
+            flap_motion->setState({hinge.angle(), hinge.angularVelocity(), state.value("flap_angular_acceleration")});
+        }
+        simbody_seconds = state.value("simbody_seconds");
+        readRecord(csv_path, state.time, record);
+        first_sample = std::lround(state.time / settings.sample) + 1;
+        if (snapshots)
+            snapshots->resumeAt(state.time);
+    }
+    const auto writeRestart = [&](Real time) {
+        RestartState state;
+        state.time = time;
+        const FluidStepStatistics &counts = stepper.statistics();
+        state.counters = {{"advection_steps", std::int64_t(counts.advection_steps)},
+                          {"acoustic_steps", std::int64_t(counts.acoustic_steps)},
+                          {"list_builds", std::int64_t(counts.list_builds)},
+                          {"flap_released", released ? 1 : 0}};
+        state.values = {{"particle_acoustic_steps", counts.particle_acoustic_steps}, {"seconds", counts.seconds},
+                        {"flap_time", hinge.time()}, {"flap_angle", hinge.angle()},
+                        {"flap_angular_velocity", hinge.angularVelocity()},
+                        {"flap_angular_acceleration", flap ? flap_motion->state().angular_acceleration : 0.0},
+                        {"simbody_seconds", simbody_seconds}};
+        writeRestartFile(restart_path, bodies.system, state);
+    };
+    TimeSeriesCsv csv = settings.resume ? TimeSeriesCsv(csv_path, OwscRecord::columns, stepper.time())
+                                        : TimeSeriesCsv(csv_path, OwscRecord::columns);
     const long samples = std::lround(std::floor(settings.end_time / settings.sample + 1e-9));
-    for (long k = 0; k <= samples; ++k)
+    const long restart_every = settings.restart_interval > 0.0 ? std::max(1L, std::lround(settings.restart_interval / settings.sample)) : 0;
+    for (long k = first_sample; k <= samples; ++k)
     {
         stepper.advanceTo(std::min<Real>(k * settings.sample, settings.end_time));
         water.updateCellLinkedList(); // the probes read the particles where they are now
@@ -184,6 +249,8 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
             snapshots->writeIfDue(stepper.time());
         for (std::size_t c = 0; c < row.size(); ++c)
             record.values[c].push_back(row[c]);
+        if (restart_every > 0 && (k % restart_every == 0 || k == samples))
+            writeRestart(stepper.time());
     }
     record.statistics = stepper.statistics();
     record.simbody_seconds = simbody_seconds;
