@@ -58,4 +58,25 @@ bool CommandLine::parse(int argc, char *argv[])
         throw InputError("--output must name a folder");
     return true;
 }
+int exitStatusOfCurrentException(const std::string &other_prefix)
+{
+    try
+    {
+        throw;
+    }
+    catch (const InputError &error)
+    {
+        std::cerr << "error: " << error.what() << "\n";
+        return 2;
+    }
+    catch (const std::exception &error)
+    {
+        std::cerr << other_prefix << ": " << error.what() << "\n";
+    }
+    catch (...)
+    {
+        std::cerr << other_prefix << ": unknown exception\n";
+    }
+    return 3;
+}
 } // namespace bodyfit

@@ -40,4 +40,7 @@ class CommandLine
     boost::program_options::variables_map values_;
     RunOptions run_;
 };
+/** For a case's catch (...): prints "error: <what>" and returns 2 for an InputError (bad input),
+ *  "<other_prefix>: <what>" and 3 for any other exception. */
+int exitStatusOfCurrentException(const std::string &other_prefix = "internal error");
 } // namespace bodyfit

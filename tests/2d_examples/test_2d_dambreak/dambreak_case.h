@@ -99,14 +99,8 @@ try
     }
     return reportAndCheck(system, water, setup, bounds, record, stepper, particles, geometry.length / H, check);
 }
-catch (const InputError &e)
+catch (...)
 {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-}
-catch (const std::exception &e)
-{
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
+    return exitStatusOfCurrentException("error");
 }
 } // namespace dambreak

@@ -235,14 +235,8 @@ try
     quality.expectAtMost("energy growth from 1 s after settling (J)", largest_energy_growth, noise_energy);
     return quality.report(std::cout);
 }
-catch (const InputError &e)
+catch (...)
 {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-}
-catch (const std::exception &e)
-{
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
+    return exitStatusOfCurrentException("error");
 }
 } // namespace hydrostatic_tank

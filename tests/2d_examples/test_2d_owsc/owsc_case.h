@@ -261,14 +261,8 @@ try
         return 0;
     return checkFigures(figures, settings, !no_flap) ? 0 : 1;
 }
-catch (const InputError &e)
+catch (...)
 {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-}
-catch (const std::exception &e)
-{
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
+    return exitStatusOfCurrentException("error");
 }
 } // namespace owsc

@@ -97,14 +97,8 @@ try
         run.resolution = c.coarse_resolution;
     return relaxCadBody(c, run, check, coarse ? c.coarse_bounds : c.bounds);
 }
-catch (const InputError &error)
+catch (...)
 {
-    std::cerr << "error: " << error.what() << "\n";
-    return 2;
-}
-catch (const std::exception &error)
-{
-    std::cerr << "internal error: " << error.what() << "\n";
-    return 3;
+    return exitStatusOfCurrentException();
 }
 } // namespace bodyfit

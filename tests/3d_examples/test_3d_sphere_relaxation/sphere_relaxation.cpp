@@ -98,13 +98,7 @@ try
     quality.expectAtMost("interior residual / random start's", end.residual_interior / start.residual_interior, 0.005);
     return quality.report(std::cout);
 }
-catch (const InputError &error)
+catch (...)
 {
-    std::cerr << "error: " << error.what() << "\n";
-    return 2;
-}
-catch (const std::exception &error)
-{
-    std::cerr << "internal error: " << error.what() << "\n";
-    return 3;
+    return exitStatusOfCurrentException();
 }
