@@ -174,6 +174,8 @@ try
         ("allow-thin-flap", po::bool_switch(&allow_thin_flap),
          "run with fewer than 3 particles across the flap (a coarse 3-D run): its wall condition is then marginal") //
         ("no-flap", po::bool_switch(&no_flap), "the empty tank (no flap, no base): the incident waves alone") //
+        ("picture-time", po::value(&settings.picture_time)->default_value(settings.picture_time),
+         "time of the picture of the water coloured by speed, s (the end time if later)")                 //
         ("restart-interval", po::value(&settings.restart_interval)->default_value(0.0),
          "seconds between restart files <output>/<case>_<initial>.restart (0: none)")                     //
         ("resume", po::bool_switch(&settings.resume), "continue each run from its restart file")          //
@@ -243,7 +245,8 @@ try
             return 0;
         const std::string name = nameOf(kind);
         records[name] = simulate(bodies, settings, bodies.system.outputPath(setup.name + "_" + name + ".csv"),
-                                 run.output + "/snapshots_" + name, bodies.system.outputPath(setup.name + "_" + name + ".restart"));
+                                 run.output + "/snapshots_" + name, bodies.system.outputPath(setup.name + "_" + name + ".restart"),
+                                 bodies.system.outputPath(setup.name + "_" + name + "_speed.svg"));
         figures[name] = figuresOf(records[name], settings, bodies.water.particlesLost());
         figures[name].resolution = run.resolution;
         printFigures(name, figures[name], records[name], particles);

@@ -18,6 +18,7 @@
 #include "piston_wave_maker.h"
 #include "prescribed_motion.h"
 #include "rigid_rotation_motion.h"
+#include "particle_picture.h"
 #include "restart_file.h"
 #include "snapshot_series.h"
 #include "time_series_csv.h"
@@ -51,6 +52,7 @@ struct RunSettings
     Real snapshot_interval = 0.0;              // s between VTP snapshots (0: none)
     Real restart_interval = 0.0;               // s between restart files (0: none)
     bool resume = false;                       // continue from the restart file
+    Real picture_time = 10.0;                  // s: the picture of the water coloured by speed
     FlapModel flap;
 };
 
@@ -103,8 +105,22 @@ inline void readRecord(const std::string &csv_path, Real time, OwscRecord &recor
     }
 }
 
+/** The water around the flap coloured by speed, the solids in grey (in 3-D, the centre plane). */
+inline void writeSpeedPicture(OwscBodies &bodies, Real time, const std::string &path)
+{
+    const OwscGeometry &g = bodies.geometry;
+    std::ostringstream title;
+    title << "OWSC at t = " << time << " s: speed (m/s)";
+    ParticlePicture picture(title.str(), g.point(4.0, 0.0), g.point(12.0, g.height), 1600.0, 0.5 * g.tank_width);
+    picture.addColoured(bodies.water, "Velocity", 0.0, 1.0, "speed, m/s");
+    for (SolidBody *solid : bodies.solids())
+        picture.addPlain(*solid);
+    picture.write(path);
+}
+
 inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const std::string &csv_path,
-                           const std::string &snapshot_folder, const std::string &restart_path)
+                           const std::string &snapshot_folder, const std::string &restart_path,
+                           const std::string &picture_path = "")
 {
     const OwscGeometry &g = bodies.geometry;
     FluidBody &water = bodies.water;
@@ -247,6 +263,9 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
         csv.writeRow(row);
         if (snapshots)
             snapshots->writeIfDue(stepper.time());
+        const Real picture_at = std::min<Real>(settings.picture_time, settings.end_time);
+        if (!picture_path.empty() && stepper.time() >= picture_at - 1e-9 && stepper.time() < picture_at + settings.sample - 1e-9)
+            writeSpeedPicture(bodies, stepper.time(), picture_path);
         for (std::size_t c = 0; c < row.size(); ++c)
             record.values[c].push_back(row[c]);
         if (restart_every > 0 && (k % restart_every == 0 || k == samples))
