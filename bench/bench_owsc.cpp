@@ -1,6 +1,6 @@
 // OWSC benchmark: the lattice run of tests/2d_examples/test_2d_owsc (the case's own bodies and
 // simulate(), dx = 0.03 m by default: the paper's spacing and SPHinXsys's 2-D OWSC case) with 1
-// and 2 threads. Reports the wall time of the time stepping (set-up and output excluded, as in
+// and 2 threads; bench_owsc_3d is the same program on the 3-D tank (--resolution 2: dx = 0.06 m). Reports the wall time of the time stepping (set-up and output excluded, as in
 // SPHinXsys's figure), acoustic particle-steps per second over all particles, the share of the
 // wall time Simbody takes, and the peak resident bytes per particle.
 #include "memory_estimate.h"
@@ -17,12 +17,13 @@ int main(int argc, char *argv[])
 try
 {
     int resolution = 4;
-    double end_time = 13.0;
+    double end_time = 13.0, settle = 1.0;
     std::string thread_list = "1,2", output = "output/bench_owsc";
     po::options_description options("bench_owsc: the 2-D OWSC case's time stepping, timed");
     options.add_options()("help", "this text")                                                                    //
         ("resolution", po::value(&resolution)->default_value(resolution), "particles across the flap (4: dx = 0.03 m)") //
-        ("end-time", po::value(&end_time)->default_value(end_time), "physical seconds (1 of settling)")           //
+        ("end-time", po::value(&end_time)->default_value(end_time), "physical seconds, settling included")       //
+        ("settle", po::value(&settle)->default_value(settle), "seconds of settling before the waves")              //
         ("threads", po::value(&thread_list)->default_value(thread_list), "thread counts, comma-separated")        //
         ("output", po::value(&output)->default_value(output), "folder for the runs' CSV files");
     po::variables_map values;
@@ -33,8 +34,8 @@ try
         std::cout << options << "\n";
         return 0;
     }
-    if (resolution < 3 || !(end_time > 1.0))
-        throw InputError("--resolution must be at least 3 and --end-time above the 1 s of settling");
+    if (resolution < 2 || !(settle >= 0.0) || !(end_time > settle))
+        throw InputError("--resolution must be at least 2 and --end-time above --settle >= 0");
     std::filesystem::create_directories(output);
     std::stringstream threads_in(thread_list);
     for (std::string item; std::getline(threads_in, item, ',');)
@@ -45,7 +46,7 @@ try
         for (SPHBody *body : bodies.particleBodies())
             generateLatticeParticles(*body);
         RunSettings settings;
-        settings.end_time = end_time;
+        settings.end_time = end_time, settings.settle = settle;
         const OwscRecord record = simulate(bodies, settings, output + "/owsc_" + item + "_threads.csv", "", "");
         const double particles = double(bodies.water.particles().size() + bodies.solidParticles());
         const FluidStepStatistics &st = record.statistics;
