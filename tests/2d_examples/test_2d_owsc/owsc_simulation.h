@@ -9,15 +9,13 @@
 #pragma once
 
 #include "damping_zone.h"
-#include "fluid_force_on_solid.h"
 #include "fluid_probe.h"
 #include "fluid_time_stepper.h"
 #include "free_surface_elevation.h"
-#include "hinged_rigid_body.h"
+#include "hinged_body_coupling.h"
 #include "owsc_bodies.h"
 #include "piston_wave_maker.h"
 #include "prescribed_motion.h"
-#include "rigid_rotation_motion.h"
 #include "particle_picture.h"
 #include "restart_file.h"
 #include "snapshot_series.h"
@@ -158,35 +156,20 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
     BodyPartByParticle plate(bodies.piston, "Plate", everywhere);
     SimpleDynamics<PrescribedMotion> piston_motion(plate, maker.motionFunction());
 
-    // The flap and its sensors; the empty tank has neither.
+    // The flap on its hinge, and its sensors; the empty tank has neither.
     SolidBody *flap = bodies.flap();
-    HingedRigidBody hinge(hingedFlap(settings.flap));
-    std::unique_ptr<SimpleDynamics<RigidRotationMotion>> flap_motion;
-    std::unique_ptr<FluidForceOnSolid> flap_load;
-    if (flap)
-    {
-        flap_motion = std::make_unique<SimpleDynamics<RigidRotationMotion>>(*flap, g.hinge());
-        flap_load = std::make_unique<FluidForceOnSolid>(*flap, water);
-    }
-    const Real width = Dimensions == 2 ? g.flap_width : 1.0; // a 2-D load is per metre of width
-    bool released = false;
-    Real simbody_seconds = 0.0;
+    std::unique_ptr<HingedBodyCoupling> hinge;
+    if (flap) // a 2-D load is per metre of the flap's width
+        hinge = std::make_unique<HingedBodyCoupling>(*flap, water, hingedFlap(settings.flap), Dimensions == 2 ? g.flap_width : 1.0);
     stepper.addAcousticStepAction([&](Real end, Real dt) {
         piston_motion.setTime(end);
         piston_motion.exec();
         bodies.piston.updateCellLinkedList();
-        if (!flap || end <= settings.settle)
+        if (!hinge || end <= settings.settle)
             return;
-        if (!released)
-            hinge.setState(end - dt, 0.0, 0.0), released = true;
-        const FluidLoad load = flap_load->measure(g.hinge());
-        const auto start = std::chrono::steady_clock::now();
-        hinge.setLoad(width * load.force(), width * load.torque);
-        hinge.advance(dt);
-        simbody_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        flap_motion->setState({hinge.angle(), hinge.angularVelocity(), hinge.angularAcceleration()});
-        flap_motion->exec();
-        flap->updateCellLinkedList();
+        if (!hinge->released())
+            hinge->release(end - dt);
+        hinge->acousticStep(dt);
     });
 
     const int up = 1; // y, in 2-D and 3-D
@@ -211,13 +194,8 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
         counts.list_builds = state.counter("list_builds");
         counts.particle_acoustic_steps = state.value("particle_acoustic_steps"), counts.seconds = state.value("seconds");
         stepper.resume(state.time, counts);
-        released = state.counter("flap_released") != 0;
-        if (flap && released)
-        {
-            hinge.setState(state.value("flap_time"), state.value("flap_angle"), state.value("flap_angular_velocity"));
-            flap_motion->setState({hinge.angle(), hinge.angularVelocity(), state.value("flap_angular_acceleration")});
-        }
-        simbody_seconds = state.value("simbody_seconds");
+        if (hinge)
+            hinge->restore(state, "flap_");
         readRecord(csv_path, state.time, record);
         first_sample = std::lround(state.time / settings.sample) + 1;
         if (snapshots)
@@ -229,13 +207,10 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
         const FluidStepStatistics &counts = stepper.statistics();
         state.counters = {{"advection_steps", std::int64_t(counts.advection_steps)},
                           {"acoustic_steps", std::int64_t(counts.acoustic_steps)},
-                          {"list_builds", std::int64_t(counts.list_builds)},
-                          {"flap_released", released ? 1 : 0}};
-        state.values = {{"particle_acoustic_steps", counts.particle_acoustic_steps}, {"seconds", counts.seconds},
-                        {"flap_time", hinge.time()}, {"flap_angle", hinge.angle()},
-                        {"flap_angular_velocity", hinge.angularVelocity()},
-                        {"flap_angular_acceleration", flap ? flap_motion->state().angular_acceleration : 0.0},
-                        {"simbody_seconds", simbody_seconds}};
+                          {"list_builds", std::int64_t(counts.list_builds)}};
+        state.values = {{"particle_acoustic_steps", counts.particle_acoustic_steps}, {"seconds", counts.seconds}};
+        if (hinge)
+            hinge->save(state, "flap_");
         writeRestartFile(restart_path, bodies.system, state);
     };
     TimeSeriesCsv csv = settings.resume ? TimeSeriesCsv(csv_path, OwscRecord::columns, stepper.time())
@@ -248,16 +223,16 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
         water.updateCellLinkedList(); // the probes read the particles where they are now
         std::vector<Real> row = {stepper.time(), wp00.measure() - g.depth, wp04.measure() - g.depth,
                                  wp05.measure() - g.depth, wp12.measure() - g.depth};
-        if (flap)
+        if (hinge)
         {
             for (std::size_t s = 0; s < sensors_at_rest.size(); ++s)
-                bodies.sensors.particles().positions()[s] = flap_motion->transform(sensors_at_rest[s]);
+                bodies.sensors.particles().positions()[s] = hinge->transform(sensors_at_rest[s]);
             face_pressure.exec();
-            const FluidLoad load = flap_load->measure(g.hinge());
-            row.insert(row.end(), {flap_motion->state().angle * 180.0 / M_PI, flap_motion->state().angular_velocity});
+            const FluidLoad load = hinge->load();
+            row.insert(row.end(), {hinge->state().angle * 180.0 / M_PI, hinge->state().angular_velocity});
             for (std::size_t s = 0; s < sensors_at_rest.size(); ++s)
                 row.push_back(face_pressure.value(s));
-            row.insert(row.end(), {width * load.force()[0], width * load.force()[1], width * load.torque[2]});
+            row.insert(row.end(), {load.force()[0], load.force()[1], load.torque[2]});
         }
         row.resize(OwscRecord::columns.size(), NAN); // no flap: its columns are NaN
         csv.writeRow(row);
@@ -272,7 +247,7 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
             writeRestart(stepper.time());
     }
     record.statistics = stepper.statistics();
-    record.simbody_seconds = simbody_seconds;
+    record.simbody_seconds = hinge ? hinge->simbodySeconds() : 0.0;
     return record;
 }
 } // namespace owsc
