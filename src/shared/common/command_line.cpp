@@ -58,6 +58,7 @@ bool CommandLine::parse(int argc, char *argv[])
         throw InputError("--output must name a folder");
     return true;
 }
+
 int exitStatusOfCurrentException(const std::string &other_prefix)
 {
     try

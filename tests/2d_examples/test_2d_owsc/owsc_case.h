@@ -69,7 +69,7 @@ inline void printFigures(const std::string &kind, const RunFigures &f, const Ows
 {
     const FluidStepStatistics &st = r.statistics;
     std::cout << std::setprecision(4) << "  " << kind << ": WP00 height " << f.wp00.height << " m (" << f.wp00.periods
-              << " periods before reflections), WP04 height " << f.wp04.height << " m, period " << f.wp04.period
+              << " periods before the flap's reflection), WP04 height " << f.wp04.height << " m, period " << f.wp04.period
               << " s (" << f.wp04.periods << " periods from " << f.wp04.start << " s)";
     if (std::isfinite(f.angle.height))
     {

@@ -22,7 +22,6 @@
 #include "time_series_csv.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
