@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(bodyfit VERSION 0.1.0 LANGUAGES CXX)
+project(bodyfit VERSION 0.1.0 LANGUAGES C CXX) # C: FindHDF5 probes with a C compiler
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,6 +16,10 @@ find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(HDF5 REQUIRED COMPONENTS C) # H5Part particle files
+
+# Position-independent code, so that the Python module (a shared object) can link the libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Two libraries from one source: src/shared is written for a dimension-generic vector type, and
 # each library specialises it by the directory of dimension specifics that comes first on its
@@ -37,6 +41,7 @@ function(bodyfit_add_library target directory)
   # Simbody: mesh reading in 3-D, multibody dynamics of moving solids in both dimensions.
   target_link_libraries(${target} PRIVATE SimTKsimbody SimTKmath SimTKcommon)
   target_include_directories(${target} SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+  target_link_libraries(${target} PRIVATE HDF5::HDF5)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
 endfunction()
 

@@ -7,7 +7,8 @@
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")"
 
-PACKAGES=(g++ make cmake libsimbody-dev libeigen3-dev libtbb-dev libboost-dev libboost-program-options-dev libgtest-dev)
+PACKAGES=(g++ make cmake libsimbody-dev libeigen3-dev libtbb-dev libboost-dev libboost-program-options-dev libgtest-dev
+          libhdf5-dev python3-dev python3-pybind11 python3-numpy python3-pytest python3-h5py)
 BUILD_DIR=${BODYFIT_BUILD_DIR:-build}
 
 install_missing_packages() {
