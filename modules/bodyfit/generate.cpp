@@ -1,25 +1,18 @@
 #include "generate.h"
+#include "body_generation.h"
 #include "json_writer.h"
 #include "progress.h"
 
 #include "atomic_file.h"
 #include "bodyfit.h"
 #include "memory_estimate.h"
+#include "particle_h5part.h"
 #include "particle_ply.h"
-#include "thin_feature_detection.h"
-
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 
 #include <atomic>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
-#include <limits>
-#include <memory>
-#include <sstream>
-#include <system_error>
 #include <unistd.h>
 
 namespace bodyfit_cli
@@ -61,69 +54,12 @@ class WritingFiles
 };
 
 // ---------------------------------------------------------------------------------------------
-MeshFacts describeMesh(const TriangleMeshShape &shape, const std::string &path)
-{
-    MeshFacts facts;
-    facts.path = path;
-    facts.triangles = shape.numberOfTriangles();
-    facts.box = shape.boundingBox();
-    facts.enclosed_volume = shape.enclosedVolume();
-    const SurfaceMesh &surface = shape.surface();
-    facts.surface_area = 0.0;
-    for (const auto &t : surface.triangles)
-        facts.surface_area +=
-            0.5 * (surface.vertices[t[1]] - surface.vertices[t[0]]).cross(surface.vertices[t[2]] - surface.vertices[t[0]]).norm();
-    facts.warnings = shape.repairReport().warnings();
-    return facts;
-}
-
-/** A FIFO or a device as MESH would block the reader: only regular files are read. */
-void requireRegularFile(const std::string &path)
-{
-    std::error_code error;
-    const auto status = std::filesystem::status(path, error);
-    if (error || !std::filesystem::exists(status))
-        return; // the reader names a missing or inaccessible file
-    if (std::filesystem::is_directory(status))
-        throw InputError("mesh '" + path + "' is a directory, not a mesh file");
-    if (!std::filesystem::is_regular_file(status))
-        throw InputError("mesh '" + path + "' is not a regular file (a pipe or device cannot be read as a mesh)");
-}
-
-std::string stemOf(const std::string &path)
-{
-    const std::string stem = std::filesystem::path(path).stem().string();
-    return stem.empty() ? std::string("body") : stem;
-}
-
-// ---------------------------------------------------------------------------------------------
 // Text output.
-std::string formatG(double value, int digits = 6)
-{
-    char text[64];
-    std::snprintf(text, sizeof(text), "%.*g", digits, value);
-    return text;
-}
-
 std::string formatVector(const Vecd &v)
 {
     std::string text;
     for (int d = 0; d < Dimensions; ++d)
         text += (d ? " " : "") + formatG(v[d]);
-    return text;
-}
-
-std::string formatBytes(double bytes)
-{
-    char text[64];
-    if (!std::isfinite(bytes))
-        return "unbounded";
-    if (bytes < 1.0e6)
-        std::snprintf(text, sizeof(text), "%.3g kB", bytes / 1.0e3);
-    else if (bytes < 1.0e9)
-        std::snprintf(text, sizeof(text), "%.3g MB", bytes / 1.0e6);
-    else
-        std::snprintf(text, sizeof(text), "%.3g GB", bytes / 1.0e9);
     return text;
 }
 
@@ -185,19 +121,7 @@ void jsonVector(JsonWriter &json, const std::string &name, const Vecd &v)
 void jsonDiagnostics(JsonWriter &json, const std::string &name, const RelaxationDiagnostics &d)
 {
     json.key(name).beginObject();
-    json.member("step", d.step);
-    json.member("particles", std::uint64_t(d.particles));
-    json.member("surface_particles", std::uint64_t(d.surface_particles));
-    json.member("interior_particles", std::uint64_t(d.interior_particles));
-    json.member("D_avg", d.surface_distance);
-    json.member("residual_interior", d.residual_interior);
-    json.member("residual_surface", d.residual_surface);
-    json.member("spacing_mean", d.spacing_mean);
-    json.member("spacing_std_over_mean", d.spacing_relative_std);
-    json.member("spacing_min", d.spacing_min);
-    json.member("max_acceleration", d.max_acceleration);
-    json.member("kinetic_energy", d.kinetic_energy);
-    json.member("particles_outside_level_set", std::uint64_t(d.particles_outside));
+    forEachDiagnostic(d, [&json](const char *figure, auto value) { json.member(figure, value); });
     json.endObject();
 }
 
@@ -342,45 +266,26 @@ void printSummary(std::ostream &out, const RunRecord &run, const std::string &fo
         out << " " << name;
     out << "\n";
 }
+
+/** The pipeline's stages and steps as the command's progress output on stderr. */
+class ProgressObserver : public GenerationObserver
+{
+  public:
+    explicit ProgressObserver(Progress &progress) : progress_(progress) {}
+    void note(const std::string &text) override { progress_.note(text); }
+    void relaxationStarting() override { progress_.restartClock(); }
+    void step(int step, double d_avg, double residual, bool milestone) override
+    {
+        progress_.step(step, d_avg, residual, milestone);
+    }
+    void relaxationFinished() override { progress_.finish(); }
+
+  private:
+    Progress &progress_;
+};
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
-RunEstimate estimateRun(const MeshFacts &mesh, double dx, int refinement)
-{
-    RunEstimate estimate;
-    const double cell_volume = std::pow(dx, Dimensions);
-    estimate.expected_particles = std::abs(mesh.enclosed_volume) / cell_volume;
-    estimate.lattice_cells = latticeCellsInBox(mesh.box, dx);
-    estimate.particle_bytes = estimate.expected_particles * estimated_bytes_per_particle;
-
-    // The level set as LevelSet builds it: a flag per block of block_size^d nodes over the box grown
-    // by the band, and phi, gradient and a flag at every node of the blocks within the band.
-    const double spacing = dx / refinement, band = 4.0 * dx;
-    const double block_length = LevelSet::block_size * spacing;
-    const double half_diagonal = 0.5 * block_length * std::sqrt(double(Dimensions));
-    const double margin = band + 2.0 * spacing;
-    double total_blocks = 1.0, nodes_per_block = 1.0;
-    for (int d = 0; d < Dimensions; ++d)
-    {
-        total_blocks *= (mesh.box.size()[d] + 2.0 * margin) / block_length + 2.0;
-        nodes_per_block *= LevelSet::block_size;
-    }
-    const double shell_thickness = 2.0 * (band + half_diagonal) + block_length;
-    const double band_blocks =
-        std::min(total_blocks, mesh.surface_area * shell_thickness / std::pow(block_length, Dimensions));
-    // And the missing-neighbour integral: a vector per node of the band blocks within a cut-off
-    // (2.1 dx) of the surface, on its inside.
-    const double integral_shell = 2.1 * dx + 2.0 * half_diagonal + block_length;
-    const double integral_blocks =
-        std::min(band_blocks, mesh.surface_area * integral_shell / std::pow(block_length, Dimensions));
-    estimate.level_set_bytes = total_blocks * (sizeof(int) + 1.0) +
-                               band_blocks * (nodes_per_block * LevelSet::bytes_per_node + sizeof(std::size_t) + sizeof(long)) +
-                               integral_blocks * nodes_per_block * sizeof(LevelSet::StoredVector);
-    if (!std::isfinite(estimate.level_set_bytes)) // a box or dx beyond double range: no machine has that memory
-        estimate.level_set_bytes = std::numeric_limits<double>::infinity();
-    return estimate;
-}
-
 void installInterruptHandlers()
 {
     struct sigaction action = {};
@@ -390,118 +295,41 @@ void installInterruptHandlers()
     sigaction(SIGTERM, &action, nullptr);
 }
 
-int runGenerate(const GenerateOptions &given, std::ostream &out, std::ostream &err)
+int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream &err)
 {
-    GenerateOptions options = given; // with the level-set refinement decided once the mesh is read
-    Timer total_timer, timer;
-    std::unique_ptr<tbb::global_control> thread_limit;
-    if (options.threads > 0)
-        thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                             static_cast<std::size_t>(options.threads));
-    const int threads =
-        static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
-    const double dx = options.dx;
+    Timer total_timer;
+    const ThreadLimit thread_limit(options.threads); // for the files too
     Progress progress(err, Progress::chooseMode(options.quiet), options.stepLimit(), options.tolerance > 0.0);
-
-    // 1. The surface mesh.
-    requireRegularFile(options.mesh);
-    const Vec3d translation(options.translation[0], options.translation[1], options.translation[2]);
-    const auto mesh = TriangleMeshShape::fromFile(options.mesh, translation, options.scale);
-    RunRecord run;
-    run.options = &options;
-    run.threads = threads;
-    run.read_seconds = timer.lap();
-    run.mesh = describeMesh(*mesh, options.mesh);
-    const std::string thin_parts = thinRegionWarning(findThinRegions(*mesh, dx, 4.0 * dx), dx);
-    if (!thin_parts.empty())
-        run.mesh.warnings.push_back(thin_parts);
-    // Walls and struts a few dx thick need level-set nodes closer than dx to keep both sides
-    // apart (the stents: 3 to 4 dx across); thicker bodies do as well with nodes at dx.
-    if (options.refinement == 0)
-        options.refinement = !thin_parts.empty() || !findThinRegions(*mesh, 3.0 * dx, 4.0 * dx).empty() ? 2 : 1;
-    if (run.mesh.box.isEmpty() || !run.mesh.box.lower.allFinite() || !run.mesh.box.upper.allFinite())
-        throw InputError("mesh '" + options.mesh + "' has coordinates that are not finite after --scale " +
-                         formatG(options.scale) + " and --translate (choose a smaller scale or offset)");
-    run.domain = run.mesh.box.expanded(4.0 * dx);
-    if (!run.domain.lower.allFinite() || !run.domain.upper.allFinite())
-        throw InputError("--dx " + formatG(dx) + " is too large: the domain (the mesh's box grown by 4 dx) is not finite");
-    run.estimate = estimateRun(run.mesh, dx, options.refinement);
-    const std::string name = stemOf(options.mesh);
-    std::ostringstream what;
-    what.precision(3);
-    what << "about " << run.estimate.expected_particles << " particles at dx = " << dx << " and their level set";
-
     if (options.dry_run)
     {
-        printDryRun(out, options, run.mesh, run.estimate, run.read_seconds);
+        const GenerationPlan plan = planGeneration(options);
+        printDryRun(out, plan.options, plan.mesh_facts, plan.estimate, plan.read_seconds);
         out.flush();
-        requireMemory(run.estimate.peakBytes(), what.str());
-        requireMemoryForParticles(run.mesh.box, dx, name);
+        requirePlannedMemory(plan);
+        requireMemoryForParticles(plan.mesh_facts.box, plan.options.dx, plan.body_name);
         line(out, "fits in memory", "yes");
         return exit_success;
     }
-    requireMemory(run.estimate.peakBytes(), what.str());
-    progress.note("read " + options.mesh + ": " + std::to_string(run.mesh.triangles) + " triangles in " +
-                  formatG(run.read_seconds, 3) + " s");
-    for (const auto &warning : run.mesh.warnings)
-        progress.note("mesh: " + warning);
-
-    // 2. The system and the narrow-band level set.
-    SPHSystem system(run.domain, dx);
-    system.setOutputFolder(options.output);
-    timer.lap();
-    auto shape = std::make_shared<LevelSetShape>(mesh, dx, options.refinement);
-    run.level_set_seconds = timer.lap();
-    run.level_set_bytes = double(shape->levelSet().memoryBytes());
-    progress.note("level set: " + formatBytes(run.level_set_bytes) + " in " + formatG(run.level_set_seconds, 3) + " s");
-
-    // 3. Lattice particles inside the body, perturbed.
-    SPHBody body(system, name, shape);
-    generateLatticeParticles(body);
-    perturbPositions(body.particles(), options.perturbation * dx, options.seed);
-    run.generation_seconds = timer.lap();
-    run.particles = body.particles().size();
-    progress.note(std::to_string(run.particles) + " particles (expected " +
-                  formatG(std::round(run.estimate.expected_particles), 15) + ") in " +
-                  formatG(run.generation_seconds, 3) + " s");
-
-    // 4.-6. Relaxation, measured at the start, every ~10 % of the steps and at the end.
-    InnerRelation inner(body);
-    RelaxationStep relaxation(inner);
-    DiagnosticsHistory history;
-    history.add(measureRelaxation(inner, 0, 0.0));
-    const int limit = options.stepLimit();
-    const int every = Progress::milestoneInterval(limit);
-    double d_avg = history.rows().back().surface_distance;
-    progress.restartClock();
-    run.converged = options.tolerance > 0.0 && history.rows().back().residual_interior < options.tolerance;
-    for (int step = 1; step <= limit && !run.converged; ++step)
-    {
-        relaxation.exec();
-        double residual = relaxation.interiorResidual();
-        run.steps_run = step;
-        run.converged = options.tolerance > 0.0 && residual < options.tolerance;
-        const bool milestone = step % every == 0 || step == limit || run.converged;
-        if (milestone)
-        {
-            history.add(measureRelaxation(inner, step, relaxation.lastTimeStep()));
-            d_avg = history.rows().back().surface_distance;
-            residual = history.rows().back().residual_interior;
-        }
-        progress.step(step, d_avg, residual, milestone);
-    }
-    run.relaxation_seconds = timer.lap();
-    progress.finish();
-    if (options.tolerance > 0.0)
-        progress.note(run.converged ? "converged after " + std::to_string(run.steps_run) + " steps"
-                                    : "tolerance not reached in " + std::to_string(limit) + " steps");
-
-    // Particles checked against the mesh itself, not its level set.
-    const auto &positions = body.particles().positions();
-    std::vector<char> outside(positions.size(), 0);
-    tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t i) { outside[i] = !mesh->contains(positions[i]); });
-    for (char o : outside)
-        run.outside_mesh += o;
+    ProgressObserver observer(progress);
+    const GeneratedBody generated = generateBody(options, observer);
+    Timer timer;
+    const SPHSystem &system = *generated.system;
+    RunRecord run;
+    run.options = &generated.plan.options;
+    run.mesh = generated.plan.mesh_facts;
+    run.estimate = generated.plan.estimate;
+    run.domain = generated.plan.domain;
+    run.particles = generated.lattice_particles;
+    run.steps_run = generated.steps_run;
+    run.converged = generated.converged;
+    run.outside_mesh = generated.outside_mesh;
+    run.threads = generated.threads;
+    run.read_seconds = generated.plan.read_seconds;
+    run.level_set_seconds = generated.level_set_seconds;
+    run.generation_seconds = generated.generation_seconds;
+    run.relaxation_seconds = generated.relaxation_seconds;
+    run.level_set_bytes = generated.level_set_bytes;
+    const DiagnosticsHistory &history = generated.history;
 
     // Output: each file whole or absent; summary.json last.
     {
@@ -511,7 +339,7 @@ int runGenerate(const GenerateOptions &given, std::ostream &out, std::ostream &e
             run.files.emplace_back(what, file_name);
             writing.throwIfInterrupted();
         };
-        const BaseParticles &particles = body.particles();
+        const BaseParticles &particles = generated.body->particles();
         for (const std::string &format : options.formats)
         {
             if (format == "vtp")
@@ -522,6 +350,8 @@ int runGenerate(const GenerateOptions &given, std::ostream &out, std::ostream &e
                 writeFile("reload", "particles.reload", [&](const std::string &p) { writeReloadFile(p, particles); });
             else if (format == "ply")
                 writeFile("ply", "particles.ply", [&](const std::string &p) { writeParticlesPly(p, particles); });
+            else if (format == "h5part")
+                writeFile("h5part", "particles.h5part", [&](const std::string &p) { writeParticlesH5Part(p, particles); });
             else
                 throw std::logic_error("format '" + format + "' passed the option check but has no writer");
         }

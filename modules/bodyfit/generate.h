@@ -1,40 +1,15 @@
-// `bodyfit generate`: mesh -> level set -> lattice particles -> relaxation -> files and summary.
+// `bodyfit generate`: the pipeline (body_generation.h), then the files and the summary.
 #pragma once
 
+#include "body_generation.h"
 #include "cli_options.h"
-
-#include "bounding_box.h"
 
 #include <ostream>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace bodyfit_cli
 {
-/** What the tool reports about the mesh it read (after --scale and --translate). */
-struct MeshFacts
-{
-    std::string path;
-    std::size_t triangles = 0;
-    bodyfit::BoundingBox box;
-    double enclosed_volume = 0.0;
-    double surface_area = 0.0;      // exact, or from the bounding box when the shape hides its triangles
-    std::vector<std::string> warnings; // what the mesh repair found, if the library reports it
-};
-
-/** Memory and particle estimates made before anything large is allocated. */
-struct RunEstimate
-{
-    double expected_particles = 0.0; // enclosed volume / dx^3
-    double lattice_cells = 0.0;      // cells in the mesh's bounding box: the most particles there can be
-    double particle_bytes = 0.0;     // expected particles * estimated_bytes_per_particle
-    double level_set_bytes = 0.0;
-    double peakBytes() const { return particle_bytes + level_set_bytes; }
-};
-
-RunEstimate estimateRun(const MeshFacts &mesh, double dx, int refinement);
-
 /** Thrown when SIGINT or SIGTERM arrived while files were being written; after it no temporary
  *  file is left and every file written is whole. */
 class Interrupted : public std::runtime_error

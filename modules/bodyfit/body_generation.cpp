@@ -1,0 +1,243 @@
+#include "body_generation.h"
+
+#include "memory_estimate.h"
+#include "progress.h"
+#include "thin_feature_detection.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+#include <system_error>
+
+namespace bodyfit_cli
+{
+using namespace bodyfit;
+
+namespace
+{
+MeshFacts describeMesh(const TriangleMeshShape &shape, const std::string &path)
+{
+    MeshFacts facts;
+    facts.path = path;
+    facts.triangles = shape.numberOfTriangles();
+    facts.box = shape.boundingBox();
+    facts.enclosed_volume = shape.enclosedVolume();
+    const SurfaceMesh &surface = shape.surface();
+    facts.surface_area = 0.0;
+    for (const auto &t : surface.triangles)
+        facts.surface_area +=
+            0.5 * (surface.vertices[t[1]] - surface.vertices[t[0]]).cross(surface.vertices[t[2]] - surface.vertices[t[0]]).norm();
+    facts.warnings = shape.repairReport().warnings();
+    return facts;
+}
+
+/** A FIFO or a device as MESH would block the reader: only regular files are read. */
+void requireRegularFile(const std::string &path)
+{
+    std::error_code error;
+    const auto status = std::filesystem::status(path, error);
+    if (error || !std::filesystem::exists(status))
+        return; // the reader names a missing or inaccessible file
+    if (std::filesystem::is_directory(status))
+        throw InputError("mesh '" + path + "' is a directory, not a mesh file");
+    if (!std::filesystem::is_regular_file(status))
+        throw InputError("mesh '" + path + "' is not a regular file (a pipe or device cannot be read as a mesh)");
+}
+
+std::string stemOf(const std::string &path)
+{
+    const std::string stem = std::filesystem::path(path).stem().string();
+    return stem.empty() ? std::string("body") : stem;
+}
+} // namespace
+
+std::string formatG(double value, int digits)
+{
+    char text[64];
+    std::snprintf(text, sizeof(text), "%.*g", digits, value);
+    return text;
+}
+
+std::string formatBytes(double bytes)
+{
+    char text[64];
+    if (!std::isfinite(bytes))
+        return "unbounded";
+    if (bytes < 1.0e6)
+        std::snprintf(text, sizeof(text), "%.3g kB", bytes / 1.0e3);
+    else if (bytes < 1.0e9)
+        std::snprintf(text, sizeof(text), "%.3g MB", bytes / 1.0e6);
+    else
+        std::snprintf(text, sizeof(text), "%.3g GB", bytes / 1.0e9);
+    return text;
+}
+
+RunEstimate estimateRun(const MeshFacts &mesh, double dx, int refinement)
+{
+    RunEstimate estimate;
+    const double cell_volume = std::pow(dx, Dimensions);
+    estimate.expected_particles = std::abs(mesh.enclosed_volume) / cell_volume;
+    estimate.lattice_cells = latticeCellsInBox(mesh.box, dx);
+    estimate.particle_bytes = estimate.expected_particles * estimated_bytes_per_particle;
+
+    // The level set as LevelSet builds it: a flag per block of block_size^d nodes over the box grown
+    // by the band, and phi, gradient and a flag at every node of the blocks within the band.
+    const double spacing = dx / refinement, band = 4.0 * dx;
+    const double block_length = LevelSet::block_size * spacing;
+    const double half_diagonal = 0.5 * block_length * std::sqrt(double(Dimensions));
+    const double margin = band + 2.0 * spacing;
+    double total_blocks = 1.0, nodes_per_block = 1.0;
+    for (int d = 0; d < Dimensions; ++d)
+    {
+        total_blocks *= (mesh.box.size()[d] + 2.0 * margin) / block_length + 2.0;
+        nodes_per_block *= LevelSet::block_size;
+    }
+    const double shell_thickness = 2.0 * (band + half_diagonal) + block_length;
+    const double band_blocks =
+        std::min(total_blocks, mesh.surface_area * shell_thickness / std::pow(block_length, Dimensions));
+    // And the missing-neighbour integral: a vector per node of the band blocks within a cut-off
+    // (2.1 dx) of the surface, on its inside.
+    const double integral_shell = 2.1 * dx + 2.0 * half_diagonal + block_length;
+    const double integral_blocks =
+        std::min(band_blocks, mesh.surface_area * integral_shell / std::pow(block_length, Dimensions));
+    estimate.level_set_bytes = total_blocks * (sizeof(int) + 1.0) +
+                               band_blocks * (nodes_per_block * LevelSet::bytes_per_node + sizeof(std::size_t) + sizeof(long)) +
+                               integral_blocks * nodes_per_block * sizeof(LevelSet::StoredVector);
+    if (!std::isfinite(estimate.level_set_bytes)) // a box or dx beyond double range: no machine has that memory
+        estimate.level_set_bytes = std::numeric_limits<double>::infinity();
+    return estimate;
+}
+
+ThreadLimit::ThreadLimit(int threads)
+{
+    if (threads > 0)
+        control_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                         static_cast<std::size_t>(threads));
+}
+
+int ThreadLimit::threads() const
+{
+    return static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+}
+
+GenerationPlan planGeneration(const GenerateOptions &options)
+{
+    Timer timer;
+    GenerationPlan plan;
+    plan.options = options;
+    const double dx = options.dx;
+    requireRegularFile(options.mesh);
+    const Vec3d translation(options.translation[0], options.translation[1], options.translation[2]);
+    plan.mesh = TriangleMeshShape::fromFile(options.mesh, translation, options.scale);
+    plan.read_seconds = timer.lap();
+    plan.mesh_facts = describeMesh(*plan.mesh, options.mesh);
+    const std::string thin_parts = thinRegionWarning(findThinRegions(*plan.mesh, dx, 4.0 * dx), dx);
+    if (!thin_parts.empty())
+        plan.mesh_facts.warnings.push_back(thin_parts);
+    // Walls and struts a few dx thick need level-set nodes closer than dx to keep both sides
+    // apart (the stents: 3 to 4 dx across); thicker bodies do as well with nodes at dx.
+    if (plan.options.refinement == 0)
+        plan.options.refinement =
+            !thin_parts.empty() || !findThinRegions(*plan.mesh, 3.0 * dx, 4.0 * dx).empty() ? 2 : 1;
+    const BoundingBox &box = plan.mesh_facts.box;
+    if (box.isEmpty() || !box.lower.allFinite() || !box.upper.allFinite())
+        throw InputError("mesh '" + options.mesh + "' has coordinates that are not finite after --scale " +
+                         formatG(options.scale) + " and --translate (choose a smaller scale or offset)");
+    plan.domain = box.expanded(4.0 * dx);
+    if (!plan.domain.lower.allFinite() || !plan.domain.upper.allFinite())
+        throw InputError("--dx " + formatG(dx) + " is too large: the domain (the mesh's box grown by 4 dx) is not finite");
+    plan.estimate = estimateRun(plan.mesh_facts, dx, plan.options.refinement);
+    plan.body_name = stemOf(options.mesh);
+    return plan;
+}
+
+void requirePlannedMemory(const GenerationPlan &plan)
+{
+    std::ostringstream what;
+    what.precision(3);
+    what << "about " << plan.estimate.expected_particles << " particles at dx = " << plan.options.dx
+         << " and their level set";
+    requireMemory(plan.estimate.peakBytes(), what.str());
+}
+
+GeneratedBody generateBody(const GenerateOptions &given, GenerationObserver &observer)
+{
+    const ThreadLimit thread_limit(given.threads);
+    GeneratedBody run;
+    run.threads = thread_limit.threads();
+    run.plan = planGeneration(given);
+    const GenerateOptions &options = run.plan.options;
+    const double dx = options.dx;
+    requirePlannedMemory(run.plan);
+    observer.note("read " + options.mesh + ": " + std::to_string(run.plan.mesh_facts.triangles) + " triangles in " +
+                  formatG(run.plan.read_seconds, 3) + " s");
+    for (const auto &warning : run.plan.mesh_facts.warnings)
+        observer.note("mesh: " + warning);
+
+    // 2. The system and the narrow-band level set.
+    Timer timer;
+    run.system = std::make_unique<SPHSystem>(run.plan.domain, dx);
+    if (!options.output.empty())
+        run.system->setOutputFolder(options.output);
+    timer.lap();
+    auto shape = std::make_shared<LevelSetShape>(run.plan.mesh, dx, options.refinement);
+    run.level_set_seconds = timer.lap();
+    run.level_set_bytes = double(shape->levelSet().memoryBytes());
+    observer.note("level set: " + formatBytes(run.level_set_bytes) + " in " + formatG(run.level_set_seconds, 3) + " s");
+
+    // 3. Lattice particles inside the body, perturbed.
+    run.body = std::make_unique<SPHBody>(*run.system, run.plan.body_name, shape);
+    SPHBody &body = *run.body;
+    generateLatticeParticles(body);
+    perturbPositions(body.particles(), options.perturbation * dx, options.seed);
+    run.generation_seconds = timer.lap();
+    run.lattice_particles = body.particles().size();
+    observer.note(std::to_string(run.lattice_particles) + " particles (expected " +
+                  formatG(std::round(run.plan.estimate.expected_particles), 15) + ") in " +
+                  formatG(run.generation_seconds, 3) + " s");
+
+    // 4.-6. Relaxation, measured at the start, every ~10 % of the steps and at the end.
+    InnerRelation inner(body);
+    RelaxationStep relaxation(inner);
+    DiagnosticsHistory &history = run.history;
+    history.add(measureRelaxation(inner, 0, 0.0));
+    const int limit = options.stepLimit();
+    const int every = Progress::milestoneInterval(limit);
+    double d_avg = history.rows().back().surface_distance;
+    observer.relaxationStarting();
+    run.converged = options.tolerance > 0.0 && history.rows().back().residual_interior < options.tolerance;
+    for (int step = 1; step <= limit && !run.converged; ++step)
+    {
+        relaxation.exec();
+        double residual = relaxation.interiorResidual();
+        run.steps_run = step;
+        run.converged = options.tolerance > 0.0 && residual < options.tolerance;
+        const bool milestone = step % every == 0 || step == limit || run.converged;
+        if (milestone)
+        {
+            history.add(measureRelaxation(inner, step, relaxation.lastTimeStep()));
+            d_avg = history.rows().back().surface_distance;
+            residual = history.rows().back().residual_interior;
+        }
+        observer.step(step, d_avg, residual, milestone);
+    }
+    run.relaxation_seconds = timer.lap();
+    observer.relaxationFinished();
+    if (options.tolerance > 0.0)
+        observer.note(run.converged ? "converged after " + std::to_string(run.steps_run) + " steps"
+                                    : "tolerance not reached in " + std::to_string(limit) + " steps");
+
+    // Particles checked against the mesh itself, not its level set.
+    const auto &positions = body.particles().positions();
+    std::vector<char> outside(positions.size(), 0);
+    const TriangleMeshShape &mesh = *run.plan.mesh;
+    tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t i) { outside[i] = !mesh.contains(positions[i]); });
+    for (char o : outside)
+        run.outside_mesh += o;
+    return run;
+}
+} // namespace bodyfit_cli
