@@ -17,9 +17,17 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C) # H5Part particle files
+if(HDF5_C_LIBRARY_hdf5)
+  set(BODYFIT_HDF5_LIBRARY ${HDF5_C_LIBRARY_hdf5})
+else()
+  set(BODYFIT_HDF5_LIBRARY ${HDF5_C_LIBRARIES})
+endif()
+include(GNUInstallDirs)
 
-# Position-independent code, so that the Python module (a shared object) can link the libraries.
+# Position-independent code, so that the Python module (a shared object) can link the libraries;
+# without interposition, so that the compiler still inlines the libraries' own functions.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 # Two libraries from one source: src/shared is written for a dimension-generic vector type, and
 # each library specialises it by the directory of dimension specifics that comes first on its
@@ -30,19 +38,29 @@ file(GLOB BODYFIT_SHARED_INCLUDE_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
 list(FILTER BODYFIT_SHARED_INCLUDE_DIRS EXCLUDE REGEX "\\.[a-z]+$")
 
 # bodyfit_add_library(TARGET DIRECTORY): src/shared and src/DIRECTORY, DIRECTORY's headers first.
+# Installed, the headers keep their folders under include/bodyfit/{shared,DIRECTORY}, and the
+# exported target lists those folders in the same order.
 function(bodyfit_add_library target directory)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS src/${directory}/*.cpp)
   file(GLOB include_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${directory}/*)
   list(FILTER include_dirs EXCLUDE REGEX "\\.[a-z]+$")
   add_library(${target} ${BODYFIT_SHARED_SOURCES} ${sources})
-  target_include_directories(${target} PUBLIC ${include_dirs} ${CMAKE_CURRENT_SOURCE_DIR}/src/shared
-                                              ${BODYFIT_SHARED_INCLUDE_DIRS})
+  foreach(dir ${include_dirs} ${CMAKE_CURRENT_SOURCE_DIR}/src/shared ${BODYFIT_SHARED_INCLUDE_DIRS})
+    file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR}/src ${dir})
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${dir}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bodyfit/${relative}>)
+  endforeach()
+  target_compile_features(${target} PUBLIC cxx_std_17)
   target_link_libraries(${target} PUBLIC Eigen3::Eigen TBB::tbb Boost::program_options)
   # Simbody: mesh reading in 3-D, multibody dynamics of moving solids in both dimensions.
   target_link_libraries(${target} PRIVATE SimTKsimbody SimTKmath SimTKcommon)
   target_include_directories(${target} SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-  target_link_libraries(${target} PRIVATE HDF5::HDF5)
+  # HDF5 by its library file, so that a program linking the installed package needs no
+  # FindHDF5 (which wants a C compiler) of its own.
+  target_link_libraries(${target} PRIVATE ${BODYFIT_HDF5_LIBRARY})
+  target_include_directories(${target} SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${target})
 endfunction()
 
 bodyfit_add_library(bodyfit3d for_3D_build)
@@ -60,6 +78,7 @@ target_compile_definitions(bodyfit_repository_assets INTERFACE
 enable_testing() # before assets/generators, which adds a ctest
 add_subdirectory(assets/generators)
 add_subdirectory(modules)
+include(cmake/install.cmake)
 
 if(BODYFIT_BUILD_TESTS)
   add_subdirectory(tests)

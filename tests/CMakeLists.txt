@@ -7,6 +7,8 @@ add_executable(bodyfit_unit_tests ${BODYFIT_UNIT_TEST_SOURCES})
 # The asset generators' geometry is tested here too, so the program links it beside the library.
 target_link_libraries(bodyfit_unit_tests PRIVATE bodyfit bodyfit_asset_geometry bodyfit_repository_assets
   GTest::gtest GTest::gtest_main)
+# HDF5 directly too: test_particle_h5part.cpp checks the H5Part layout independently of the reader.
+target_link_libraries(bodyfit_unit_tests PRIVATE HDF5::HDF5)
 target_compile_definitions(bodyfit_unit_tests PRIVATE
   BODYFIT_TEST_DATA_DIR="${CMAKE_CURRENT_BINARY_DIR}/unit_test_data")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/unit_test_data)
@@ -18,3 +20,8 @@ add_test(NAME include_cycles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_incl
 
 add_subdirectory(3d_examples)
 add_subdirectory(2d_examples)
+
+# `cmake --install` into a temporary prefix, and examples/my_first_case built against it.
+add_test(NAME install_and_first_case COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh
+  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+set_tests_properties(install_and_first_case PROPERTIES TIMEOUT 600)

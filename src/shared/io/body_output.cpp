@@ -3,12 +3,18 @@
 
 namespace bodyfit
 {
-void writeRelaxationOutput(const SPHBody &body, const DiagnosticsHistory &history, const std::string &prefix)
+std::vector<std::string> writeRelaxationOutput(const SPHBody &body, const DiagnosticsHistory &history,
+                                               const std::string &prefix)
 {
     const SPHSystem &system = body.system();
-    history.writeCsv(system.outputPath(prefix + "_history.csv"));
-    writeParticlesVtp(system.outputPath(prefix + "_particles.vtp"), body.particles());
-    writeParticlesCsv(system.outputPath(prefix + "_particles.csv"), body.particles());
-    writeReloadFile(system.outputPath(prefix + "_particles.reload"), body.particles());
+    const std::vector<std::string> files = {system.outputPath(prefix + "_history.csv"),
+                                            system.outputPath(prefix + "_particles.vtp"),
+                                            system.outputPath(prefix + "_particles.csv"),
+                                            system.outputPath(prefix + "_particles.reload")};
+    history.writeCsv(files[0]);
+    writeParticlesVtp(files[1], body.particles());
+    writeParticlesCsv(files[2], body.particles());
+    writeReloadFile(files[3], body.particles());
+    return files;
 }
 } // namespace bodyfit

@@ -9,8 +9,11 @@
 #include "sph_body.h"
 
 #include <string>
+#include <vector>
 
 namespace bodyfit
 {
-void writeRelaxationOutput(const SPHBody &body, const DiagnosticsHistory &history, const std::string &prefix);
+/** Writes the four files; returns their paths, in the order listed above (history first). */
+std::vector<std::string> writeRelaxationOutput(const SPHBody &body, const DiagnosticsHistory &history,
+                                               const std::string &prefix);
 } // namespace bodyfit

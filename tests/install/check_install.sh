@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Installs the built project into a temporary prefix, builds examples/my_first_case against it
+# with find_package(bodyfit) (nothing of the source or build tree on its paths), runs it on the
+# installed sphere asset and checks the particles it made.
+#   check_install.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+build_dir=$1 source_dir=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+prefix=$work/prefix
+fail() { echo "check_install: $*" >&2; exit 1; }
+
+cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log" || fail "cmake --install failed (see $work/install.log)"
+for file in lib/cmake/bodyfit/bodyfitConfig.cmake lib/cmake/bodyfit/bodyfitConfigVersion.cmake \
+            lib/libbodyfit3d.a lib/libbodyfit2d.a include/bodyfit/shared/bodyfit.h bin/bodyfit \
+            share/bodyfit/assets/sphere_R40.stl; do
+    [ -f "$prefix/$file" ] || fail "the installation lacks $file"
+done
+# Nothing installed may point back into the tree it was built from (the prefix itself may lie
+# inside it, hence the folders src/ and assets/).
+for tree in "$source_dir/src" "$source_dir/assets"; do
+    if grep -rlF "$tree" "$prefix/lib/cmake" "$prefix/include" >/dev/null; then
+        fail "installed CMake files or headers name $tree: $(grep -rlF "$tree" "$prefix/lib/cmake" "$prefix/include" | head -3)"
+    fi
+    if strings "$prefix/lib/libbodyfit3d.a" "$prefix/lib/libbodyfit2d.a" | grep -qF "$tree"; then
+        fail "the installed libraries hold the path $tree"
+    fi
+done
+
+# The example, copied out of the repository so that only the installation can be found.
+cp -r "$source_dir/examples/my_first_case" "$work/my_first_case"
+cmake -S "$work/my_first_case" -B "$work/my_first_case/build" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; fail "configuring the example failed"; }
+cmake --build "$work/my_first_case/build" --parallel "$(nproc)" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "building the example failed"; }
+
+# R = 40 at dx = 8: 4/3 pi 5^3 = 524 lattice cells inside; cells cut by the surface make the count
+# differ by a fraction of the surface layer, 4 pi 5^2 / 524 * 0.5 ~ 30 %, at most.
+out=$work/run
+"$work/my_first_case/build/my_first_case" --mesh "$prefix/share/bodyfit/assets/sphere_R40.stl" --dx 8 --steps 100 \
+    --output "$out" >"$work/run.log" 2>&1 || { cat "$work/run.log"; fail "the example exited non-zero"; }
+for file in my_body_particles.vtp my_body_particles.csv my_body_particles.reload my_body_history.csv; do
+    [ -s "$out/$file" ] || fail "the example did not write $file"
+    grep -qF "$out/$file" "$work/run.log" || fail "the example does not name $file among the files written"
+done
+particles=$(($(wc -l <"$out/my_body_particles.csv") - 1))
+[ "$particles" -ge 367 ] && [ "$particles" -le 681 ] || fail "$particles particles, expected 524 +- 30 %"
+# Every particle inside the sphere (surface bounding keeps them dx/2 under the surface).
+awk -F, 'NR > 1 && sqrt($1*$1 + $2*$2 + $3*$3) > 40 { bad++ } END { exit bad > 0 }' "$out/my_body_particles.csv" \
+    || fail "particles outside the sphere"
+
+# The example's bad input: a clear message and exit status 2.
+set +e
+"$work/my_first_case/build/my_first_case" --mesh "$work/missing.stl" --dx 8 --output "$out" >"$work/bad.log" 2>&1
+status=$?
+set -e
+[ "$status" -eq 2 ] || fail "a missing mesh gave exit status $status, not 2"
+grep -q "missing.stl" "$work/bad.log" || fail "the message for a missing mesh does not name the file: $(cat "$work/bad.log")"
+echo "check_install: installed to $prefix; my_first_case built against it made $particles particles"
