@@ -3,6 +3,8 @@
 #   ./bodyfit.sh run [case options]   sphere relaxation at R/20 (see --help for the options)
 #   ./bodyfit.sh test                 every unit and regression test (ctest)
 #   ./bodyfit.sh bench                the benchmarks in bench/
+#   ./bodyfit.sh install PREFIX       builds, then installs the libraries, headers, CMake package,
+#                                     the bodyfit command, the Python module and the assets to PREFIX
 # Works as root or through sudo on Debian 12; safe to run again (installs and builds incrementally).
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")"
@@ -27,9 +29,16 @@ install_missing_packages() {
     "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+# Quiet unless it fails: the log is kept in the build folder and shown on failure.
 build() {
-    cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
-    cmake --build "$BUILD_DIR" --parallel "$(nproc)"
+    mkdir -p "$BUILD_DIR"
+    local log=$BUILD_DIR/build.log
+    echo "bodyfit.sh: building in $BUILD_DIR (a first build takes several minutes; log: $log)"
+    if ! { cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release && cmake --build "$BUILD_DIR" --parallel "$(nproc)"; } >"$log" 2>&1; then
+        tail -n 60 "$log" >&2
+        echo "bodyfit.sh: the build failed (whole log: $log)" >&2
+        exit 1
+    fi
 }
 
 command=${1:-}
@@ -55,8 +64,15 @@ case "$command" in
             "$BUILD_DIR/bench/bench_cad_geometry" --geometry "$geometry" "$@"
         done
         ;;
+    install)
+        [ $# -eq 1 ] || { echo "bodyfit.sh: install needs one argument, the prefix (e.g. \$HOME/bodyfit)" >&2; exit 2; }
+        install_missing_packages
+        build
+        cmake --install "$BUILD_DIR" --prefix "$1" >"$BUILD_DIR/install.log"
+        echo "bodyfit.sh: installed to $1 (find_package(bodyfit) with CMAKE_PREFIX_PATH=$1)"
+        ;;
     *)
-        sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
+        sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
         exit 2
         ;;
 esac

@@ -54,4 +54,15 @@ status=$?
 set -e
 [ "$status" -eq 2 ] || fail "a missing mesh gave exit status $status, not 2"
 grep -q "missing.stl" "$work/bad.log" || fail "the message for a missing mesh does not name the file: $(cat "$work/bad.log")"
+# The installed command and Python module, from the prefix alone.
+"$prefix/bin/bodyfit" --version >/dev/null || fail "the installed bodyfit command does not run"
+module=$(find "$prefix/lib" -path "*dist-packages/bodyfit*.so" | head -1)
+if [ -n "$module" ]; then
+    PYTHONPATH=$(dirname "$module") /usr/bin/python3 -c "
+import bodyfit, sys
+run = bodyfit.generate(sys.argv[1], dx=8.0, steps=20)
+assert bodyfit.__file__.startswith(sys.argv[2]), bodyfit.__file__
+assert len(run['volumes']) == $particles, len(run['volumes'])
+" "$prefix/share/bodyfit/assets/sphere_R40.stl" "$prefix" || fail "the installed Python module does not import or run"
+fi
 echo "check_install: installed to $prefix; my_first_case built against it made $particles particles"
