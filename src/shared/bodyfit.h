@@ -6,6 +6,7 @@
 #include "command_line.h"
 #include "sph_system.h"
 #include "timer.h"
+#include "written_files.h"
 
 #include "box_shape.h"
 #include "composite_shape.h"

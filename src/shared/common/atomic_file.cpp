@@ -1,4 +1,5 @@
 #include "atomic_file.h"
+#include "written_files.h"
 #include "bodyfit_error.h"
 
 #include <cstdio>
@@ -37,6 +38,7 @@ void AtomicFileWriter::commit()
     if (error)
         throw InputError("cannot rename '" + temporary_path_ + "' to '" + path_ + "': " + error.message());
     committed_ = true;
+    recordFileWritten(path_);
 }
 
 void createDirectories(const std::string &path)
