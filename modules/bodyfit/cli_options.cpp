@@ -21,7 +21,7 @@ using bodyfit::InputError;
 
 namespace
 {
-const char *const kFormats[] = {"vtp", "csv", "reload", "ply"};
+const char *const kFormats[] = {"vtp", "csv", "reload", "ply", "h5part"};
 
 // Options that take a value: "--name VALUE" is joined into "--name=VALUE" before boost sees it, so
 // that values starting with '-' (--translate -5,0,0, --steps -1) reach our own checks.
@@ -282,11 +282,12 @@ std::vector<std::string> parseFormats(const std::string &option, const std::stri
         std::string name = trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
         std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
         if (name.empty())
-            throw InputError(option + " must list output formats separated by commas (vtp, csv, reload, ply), got " +
+            throw InputError(option +
+                             " must list output formats separated by commas (vtp, csv, reload, ply, h5part), got " +
                              quoted(text));
         if (std::find(std::begin(kFormats), std::end(kFormats), name) == std::end(kFormats))
             throw InputError("unknown output format " + quoted(name) + " in " + option +
-                             " (known formats: vtp, csv, reload, ply)");
+                             " (known formats: vtp, csv, reload, ply, h5part)");
         if (std::find(formats.begin(), formats.end(), name) == formats.end())
             formats.push_back(name);
         if (comma == std::string::npos)
@@ -381,7 +382,7 @@ std::string generateHelpText()
                "  --threads N         worker threads (0: all cores; default 0)\n"
                "  --out DIR           output folder, made if missing (default bodyfit_output)\n"
                "  --format LIST       particle files to write, comma-separated from vtp, csv,\n"
-               "                      reload, ply (default vtp,csv,reload)\n"
+               "                      reload, ply, h5part (default vtp,csv,reload)\n"
                "  --refinement K      level-set node spacing DX/K (1..8; default 2 where parts\n"
                "                      are thinner than 3 DX, else 1)\n"
                "  --dry-run           read the mesh, print its bounding box, triangle count,\n"
@@ -390,11 +391,11 @@ std::string generateHelpText()
                "  --quiet             no progress output on stderr\n"
                "  -h, --help          this text\n"
                "\n"
-               "Output (in DIR): particles.vtp, particles.csv, particles.reload, particles.ply (as\n"
-               "chosen by --format), history.csv (diagnostics every ~10 % of the steps) and\n"
-               "summary.json (written last). Every file is written to a temporary name and renamed\n"
-               "when whole. A summary is printed on stdout; progress goes to stderr (a bar on a\n"
-               "terminal, a line every ~10 % of the steps otherwise).\n"
+               "Output (in DIR): particles.vtp, particles.csv, particles.reload, particles.ply,\n"
+               "particles.h5part (as chosen by --format), history.csv (diagnostics every ~10 % of\n"
+               "the steps) and summary.json (written last). Every file is written to a temporary\n"
+               "name and renamed when whole. A summary is printed on stdout; progress goes to\n"
+               "stderr (a bar on a terminal, a line every ~10 % of the steps otherwise).\n"
                "\n") +
            kExitStatusText;
 }

@@ -73,10 +73,10 @@ check "--version exits 0 and names the version" \
     bash -c "[ $status -eq 0 ] && grep -qE '^bodyfit [0-9]+\.[0-9]+' '$work/version.out'"
 
 # --- a short run: dx = 8 in a sphere of radius 40 (about 520 particles), every format ------------
-run full generate "$mesh" --dx 8 --steps 20 --format vtp,csv,reload,ply --out out
+run full generate "$mesh" --dx 8 --steps 20 --format vtp,csv,reload,ply,h5part --out out
 out="$work/full/out"
 check "run exits 0" [ $status -eq 0 ]
-for file in particles.vtp particles.csv particles.reload particles.ply history.csv summary.json; do
+for file in particles.vtp particles.csv particles.reload particles.ply particles.h5part history.csv summary.json; do
     check "run wrote $file" test -s "$out/$file"
 done
 check "no temporary file is left" bash -c "! ls '$out' | grep -q tmp"
@@ -91,6 +91,44 @@ check "particles.csv has a header and one row per particle" \
 check "particles.reload has its exact size" [ "$(stat -c %s "$out/particles.reload")" -eq $((30 + count * 32)) ]
 check "particles.ply has a PLY header for the particles" \
     bash -c "head -c 300 '$out/particles.ply' | grep -aq 'element vertex $count' && head -c 40 '$out/particles.ply' | grep -aq 'binary_little_endian 1.0'"
+# particles.h5part read by h5py (Debian's python3-h5py, which bodyfit.sh installs; the pyenv python3
+# first in PATH lacks it): the H5Part layout, one value per particle, the CSV's values exactly (the
+# CSV's 17 significant digits round-trip).
+h5part_matches_csv() {
+    /usr/bin/python3 - "$out/particles.h5part" "$out/particles.csv" "$count" <<'EOF_PY'
+import sys
+import h5py
+import numpy as np
+
+h5_path, csv_path, count = sys.argv[1], sys.argv[2], int(sys.argv[3])
+with h5py.File(h5_path, "r") as f:
+    if list(f.keys()) != ["Step#0"]:
+        sys.exit("  groups %s, expected ['Step#0']" % list(f.keys()))
+    step = f["Step#0"]
+    if float(step.attrs["TimeValue"]) != 0.0:
+        sys.exit("  TimeValue %r, expected 0" % step.attrs["TimeValue"])
+    names = list(step.keys())
+    columns = {name: step[name][:] for name in names}
+header = open(csv_path).readline().strip().split(",")
+table = np.loadtxt(csv_path, delimiter=",", skiprows=1, ndmin=2)
+expected = ["Volume" if name == "volume" else name for name in header]
+if sorted(names) != sorted(expected):
+    sys.exit("  datasets %s, CSV columns %s" % (names, header))
+for k, name in enumerate(expected):
+    values = columns[name]
+    if values.shape != (count,) or values.dtype != np.float64:
+        sys.exit("  %s: shape %s dtype %s, expected (%d,) float64" % (name, values.shape, values.dtype, count))
+    if not np.array_equal(values, table[:, k]):
+        sys.exit("  %s differs from the CSV by up to %g" % (name, np.max(np.abs(values - table[:, k]))))
+print("  %d datasets of %d values equal the CSV's" % (len(names), count))
+EOF_PY
+}
+if /usr/bin/python3 -c "import h5py, numpy" 2>/dev/null; then
+    pass "h5py and numpy import in /usr/bin/python3"
+    check "particles.h5part read by h5py: $count particles, the CSV's values" h5part_matches_csv
+else
+    fail "h5py and numpy do not import in /usr/bin/python3 (install python3-h5py and python3-numpy, as bodyfit.sh does); particles.h5part unchecked"
+fi
 check "history.csv has rows at step 0 and step 20" \
     bash -c "grep -q '^0,' '$out/history.csv' && grep -q '^20,' '$out/history.csv'"
 check "the summary on stdout has counts, timings and diagnostics" \
@@ -107,7 +145,8 @@ check "the same seed with another thread count gives the same particles" \
     cmp -s "$out/particles.reload" "$work/quiet/bodyfit_output/particles.reload"
 run defaults generate "$mesh" --dx 8 --steps 0 --quiet
 check "default formats are vtp, csv and reload" bash -c "[ $status -eq 0 ] && cd '$work/defaults/bodyfit_output' && \
-    [ -s particles.vtp ] && [ -s particles.csv ] && [ -s particles.reload ] && [ ! -e particles.ply ] && [ -s summary.json ]"
+    [ -s particles.vtp ] && [ -s particles.csv ] && [ -s particles.reload ] && [ ! -e particles.ply ] && \
+    [ ! -e particles.h5part ] && [ -s summary.json ]"
 run tolerance generate "$mesh" --dx 8 --tolerance 0.05 --quiet --out t
 check "--tolerance stops the run early" \
     bash -c "[ $status -eq 0 ] && grep -q '\"converged\": true' '$work/tolerance/t/summary.json'"

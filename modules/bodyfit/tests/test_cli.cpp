@@ -160,6 +160,7 @@ TEST(CliOptions, ValueParsers)
     const auto t = parseTriple("--t", "1, -2 ,3");
     EXPECT_EQ(t[1], -2.0);
     EXPECT_EQ(parseFormats("--f", "csv, reload"), (std::vector<std::string>{"csv", "reload"}));
+    EXPECT_EQ(parseFormats("--f", "H5Part,vtp"), (std::vector<std::string>{"h5part", "vtp"}));
 }
 
 TEST(JsonWriter, EscapesStringsAndWritesFiniteNumbers)
