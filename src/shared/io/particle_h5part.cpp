@@ -1,6 +1,7 @@
 #include "particle_h5part.h"
 #include "bodyfit_error.h"
 #include "memory_estimate.h"
+#include "written_files.h"
 
 #include <hdf5.h>
 
@@ -125,6 +126,7 @@ class TemporaryPath
         if (error)
             throw InputError("cannot rename '" + temporary_ + "' to '" + path_ + "': " + error.message());
         committed_ = true;
+        recordFileWritten(path_);
     }
 
   private:
