@@ -59,7 +59,7 @@ try
     const Real kernel_sum_error = interior_kernel_sum_error.exec();
 
     // 6. Output: the particles and the diagnostics history, then a summary of the run.
-    const std::vector<std::string> files = writeRelaxationOutput(body, history, "my_body");
+    writeRelaxationOutput(body, history, "my_body");
     std::size_t outside = 0;
     for (const Vecd &p : body.particles().positions())
         outside += !mesh->contains(p);
@@ -67,9 +67,7 @@ try
                                 {"particles outside the mesh", double(outside)},
                                 {"interior max |kernel sum - 1|", kernel_sum_error}},
                     history.rows().front(), history.rows().back());
-    std::cout << "files written:\n";
-    for (const std::string &file : files)
-        std::cout << "  " << file << "\n";
+    printFilesWritten(std::cout);
     return outside == 0 ? 0 : 1;
 }
 catch (...)

@@ -54,6 +54,15 @@ status=$?
 set -e
 [ "$status" -eq 2 ] || fail "a missing mesh gave exit status $status, not 2"
 grep -q "missing.stl" "$work/bad.log" || fail "the message for a missing mesh does not name the file: $(cat "$work/bad.log")"
+# The 2-D library: a square with a square hole, (1 - 0.4^2) / 0.05^2 = 336 lattice cells, all
+# cell centres off the polygon's edges (which lie on cell faces), so exactly 336 particles.
+cp -r "$source_dir/tests/install/two_d_case" "$work/two_d_case"
+cmake -S "$work/two_d_case" -B "$work/two_d_case/build" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure_2d.log" 2>&1 || { cat "$work/configure_2d.log"; fail "configuring the 2-D program failed"; }
+cmake --build "$work/two_d_case/build" >"$work/build_2d.log" 2>&1 || { cat "$work/build_2d.log"; fail "building the 2-D program failed"; }
+result=$(cd "$work" && "$work/two_d_case/build/two_d_case") || fail "the 2-D program exited non-zero: $result"
+[ "$result" = "particles 336 outside 0" ] || fail "the 2-D program printed '$result', not 'particles 336 outside 0'"
+
 # The installed command and Python module, from the prefix alone.
 "$prefix/bin/bodyfit" --version >/dev/null || fail "the installed bodyfit command does not run"
 module=$(find "$prefix/lib" -path "*dist-packages/bodyfit*.so" | head -1)

@@ -87,6 +87,7 @@ int reportAndCheck(const SPHSystem &system, const SPHBody &water, const CaseSetu
     std::cout << "\n  particles lost " << water.particlesLost() << ", peak memory "
               << peakResidentMemoryBytes() / 1e6 << " MB (" << peakResidentMemoryBytes() / double(particles)
               << " B per particle)\n";
+    printFilesWritten(std::cout);
     if (!check)
         return 0;
 

@@ -217,6 +217,7 @@ try
                                        std::to_string(energy_after_settling) + " J)"
                                  : std::string("not measured (the run ends within 1 s of the damping)"))
               << "\n";
+    printFilesWritten(std::cout);
     if (!check)
         return 0;
     // The settled pressure gradient is rho0 g over the pressure term's gradient consistency (0.974

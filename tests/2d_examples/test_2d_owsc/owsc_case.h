@@ -261,7 +261,8 @@ try
                   << " m, flap amplitude " << 0.5 * (l.angle.height - f.angle.height) << " deg, phase " << l.phase - f.phase
                   << " deg\n";
     }
-    std::cout << "  peak memory " << peakResidentMemoryBytes() / 1e6 << " MB; output in " << run.output << "\n";
+    std::cout << "  peak memory " << peakResidentMemoryBytes() / 1e6 << " MB\n";
+    printFilesWritten(std::cout);
     if (!check)
         return 0;
     return checkFigures(figures, settings, !no_flap) ? 0 : 1;

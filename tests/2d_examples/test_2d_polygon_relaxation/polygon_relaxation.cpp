@@ -90,6 +90,7 @@ try
                      {"particle-steps per second", particles * end.step / relaxation_seconds},
                      {"particles outside the polygon", double(outside)}},
                     start, end);
+    printFilesWritten(std::cout);
     if (!check)
         return 0;
 
