@@ -2,9 +2,12 @@
 
 #include "memory_estimate.h"
 #include "progress.h"
+#include "surface_mesh_file.h"
 #include "thin_feature_detection.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <cmath>
 #include <cstdio>
@@ -46,6 +49,46 @@ void requireRegularFile(const std::string &path)
         throw InputError("mesh '" + path + "' is a directory, not a mesh file");
     if (!std::filesystem::is_regular_file(status))
         throw InputError("mesh '" + path + "' is not a regular file (a pipe or device cannot be read as a mesh)");
+}
+
+/** Lengths the pipeline computes with: the kernel's gradient over r (~ dx^-5) and volumes (~ dx^3)
+ *  stay well within double range between these. */
+constexpr double smallest_dx = 1.0e-60, largest_dx = 1.0e60;
+/** Coordinates farther than this many dx from the origin leave a double too few digits to resolve a
+ *  particle's motion (at 1e9 dx a position resolves 1e-7 dx, the relaxation's smallest moves). */
+constexpr double largest_coordinate_in_dx = 1.0e9;
+
+/** The mesh read, moved by --scale and --translate, with its coordinates checked before the
+ *  mesh repair sees them: at 1e20 a sphere of radius 40 has collapsed to a few points. */
+std::shared_ptr<TriangleMeshShape> readMesh(const GenerateOptions &options)
+{
+    const double dx = options.dx;
+    if (!(dx >= smallest_dx && dx <= largest_dx))
+        throw InputError("--dx " + formatG(dx) + " is outside the lengths bodyfit computes with (" +
+                         formatG(smallest_dx) + " to " + formatG(largest_dx) +
+                         "; kernel gradients ~ dx^-5 must stay within double range): choose other units with --scale");
+    const double scale = options.scale;
+    if (!(scale > 0.0) || !std::isfinite(scale))
+        throw InputError("--scale must be a positive finite number, got " + formatG(scale));
+    const Vec3d translation(options.translation[0], options.translation[1], options.translation[2]);
+    if (!translation.allFinite())
+        throw InputError("--translate must be finite");
+    SurfaceMesh mesh = readSurfaceMesh(options.mesh);
+    double largest = 0.0;
+    for (Vec3d &v : mesh.vertices)
+    {
+        v = scale * v + translation;
+        largest = std::max(largest, v.cwiseAbs().maxCoeff());
+        if (!v.allFinite())
+            throw InputError("mesh '" + options.mesh + "' has coordinates that are not finite after --scale " +
+                             formatG(scale) + " and --translate (choose a smaller scale or offset)");
+    }
+    if (largest / dx > largest_coordinate_in_dx)
+        throw InputError("mesh '" + options.mesh + "' reaches coordinate " + formatG(largest) +
+                         " after --scale and --translate, " + formatG(largest / dx, 3) +
+                         " dx from the origin: beyond " + formatG(largest_coordinate_in_dx) +
+                         " dx a double cannot resolve a particle's motion; translate the mesh near the origin (--translate) or choose a larger --dx");
+    return std::make_shared<TriangleMeshShape>(options.mesh, mesh);
 }
 
 std::string stemOf(const std::string &path)
@@ -131,8 +174,7 @@ GenerationPlan planGeneration(const GenerateOptions &options)
     plan.options = options;
     const double dx = options.dx;
     requireRegularFile(options.mesh);
-    const Vec3d translation(options.translation[0], options.translation[1], options.translation[2]);
-    plan.mesh = TriangleMeshShape::fromFile(options.mesh, translation, options.scale);
+    plan.mesh = readMesh(options);
     plan.read_seconds = timer.lap();
     plan.mesh_facts = describeMesh(*plan.mesh, options.mesh);
     const std::string thin_parts = thinRegionWarning(findThinRegions(*plan.mesh, dx, 4.0 * dx), dx);
@@ -145,8 +187,8 @@ GenerationPlan planGeneration(const GenerateOptions &options)
             !thin_parts.empty() || !findThinRegions(*plan.mesh, 3.0 * dx, 4.0 * dx).empty() ? 2 : 1;
     const BoundingBox &box = plan.mesh_facts.box;
     if (box.isEmpty() || !box.lower.allFinite() || !box.upper.allFinite())
-        throw InputError("mesh '" + options.mesh + "' has coordinates that are not finite after --scale " +
-                         formatG(options.scale) + " and --translate (choose a smaller scale or offset)");
+        throw InputError("mesh '" + options.mesh + "' has no surface left after its repair at --scale " +
+                         formatG(options.scale) + " (are its triangles degenerate?)");
     plan.domain = box.expanded(4.0 * dx);
     if (!plan.domain.lower.allFinite() || !plan.domain.upper.allFinite())
         throw InputError("--dx " + formatG(dx) + " is too large: the domain (the mesh's box grown by 4 dx) is not finite");
@@ -208,28 +250,47 @@ GeneratedBody generateBody(const GenerateOptions &given, GenerationObserver &obs
     const int limit = options.stepLimit();
     const int every = Progress::milestoneInterval(limit);
     double d_avg = history.rows().back().surface_distance;
+    // The interior residual decides convergence; a body whose parts are all thinner than about
+    // 4 dx (a stent's struts) has no interior particle, and a residual of nothing is no measure.
+    if (options.tolerance > 0.0 && history.rows().back().interior_particles == 0)
+        throw InputError("--tolerance needs interior particles (deeper than 2h = " +
+                         formatG(2.0 * body.kernel().smoothingLength() / dx, 3) + " dx) to measure the interior residual, and body '" +
+                         body.name() + "' has none at dx = " + formatG(dx) +
+                         " (its parts are thinner than about 4 dx): give --steps N instead, or a smaller --dx");
+    // Converged: the interior residual below the tolerance and no particle outside, by the level
+    // set at the step's own positions (cheap, from the step's sweep), then by a measurement.
+    const ParticleVariable<Real> &step_phi = body.particles().getVariable<Real>("Phi");
+    const auto noneOutsideAtLastSweep = [&step_phi] {
+        return tbb::parallel_reduce(
+                   tbb::blocked_range<std::size_t>(0, step_phi.size(), 4096), std::size_t(0),
+                   [&](const tbb::blocked_range<std::size_t> &range, std::size_t count) {
+                       for (std::size_t i = range.begin(); i != range.end(); ++i)
+                           count += step_phi[i] > 0.0;
+                       return count;
+                   },
+                   [](std::size_t a, std::size_t b) { return a + b; }) == 0;
+    };
     observer.relaxationStarting();
-    run.converged = options.tolerance > 0.0 && history.rows().back().residual_interior < options.tolerance;
+    run.converged = options.tolerance > 0.0 && history.rows().back().residual_interior < options.tolerance &&
+                    history.rows().back().particles_outside == 0;
     for (int step = 1; step <= limit && !run.converged; ++step)
     {
         relaxation.exec();
         double residual = relaxation.interiorResidual();
         run.steps_run = step;
-        run.converged = options.tolerance > 0.0 && residual < options.tolerance;
-        const bool milestone = step % every == 0 || step == limit || run.converged;
+        const bool candidate = options.tolerance > 0.0 && residual < options.tolerance && noneOutsideAtLastSweep();
+        const bool milestone = step % every == 0 || step == limit || candidate;
         if (milestone)
         {
             history.add(measureRelaxation(inner, step, relaxation.lastTimeStep()));
             d_avg = history.rows().back().surface_distance;
             residual = history.rows().back().residual_interior;
         }
+        run.converged = candidate && residual < options.tolerance && history.rows().back().particles_outside == 0;
         observer.step(step, d_avg, residual, milestone);
     }
     run.relaxation_seconds = timer.lap();
     observer.relaxationFinished();
-    if (options.tolerance > 0.0)
-        observer.note(run.converged ? "converged after " + std::to_string(run.steps_run) + " steps"
-                                    : "tolerance not reached in " + std::to_string(limit) + " steps");
 
     // Particles checked against the mesh itself, not its level set.
     const auto &positions = body.particles().positions();
@@ -238,6 +299,19 @@ GeneratedBody generateBody(const GenerateOptions &given, GenerationObserver &obs
     tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t i) { outside[i] = !mesh.contains(positions[i]); });
     for (char o : outside)
         run.outside_mesh += o;
+    if (options.tolerance > 0.0)
+    {
+        if (run.converged && run.outside_mesh > 0)
+        {
+            run.converged = false; // within the level set but not within the mesh: not done
+            observer.note("the interior residual reached the tolerance after " + std::to_string(run.steps_run) +
+                          " steps, but " + std::to_string(run.outside_mesh) +
+                          " particles lie outside the mesh: not converged");
+        }
+        else
+            observer.note(run.converged ? "converged after " + std::to_string(run.steps_run) + " steps"
+                                        : "tolerance not reached in " + std::to_string(limit) + " steps");
+    }
     return run;
 }
 } // namespace bodyfit_cli

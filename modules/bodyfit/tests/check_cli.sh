@@ -179,6 +179,42 @@ run moved_separate generate "$mesh" --dx 8 --translate -100,0,0 --dry-run
 check "--translate takes a negative first value as a separate argument" \
     grep -qE '^  bounding box lower +-140 -40 -40' "$work/moved_separate.out"
 
+# --- lengths far from 1: the sphere's particles at any scale, or a refusal naming the problem ------
+# (phi stored as a float in absolute units overflowed at 1e40 and the walk to the opposite wall
+# never ended; at 1e-42 the missing-neighbour integral overflowed to a non-finite position).
+for scaled in "1e40 8e40" "1e-42 8e-42"; do
+    read -r scale scaled_dx <<<"$scaled"
+    run "scale_$scale" generate "$mesh" --dx "$scaled_dx" --scale "$scale" --steps 20 --format reload --quiet --out o
+    scaled_count=$(sed -nE 's/^  "particles": ([0-9]+),?$/\1/p' "$work/scale_$scale/o/summary.json" 2>/dev/null)
+    check "--scale $scale --dx $scaled_dx exits 0 with the unscaled run's $count particles, none outside" \
+        bash -c "[ $status -eq 0 ] && [ '$scaled_count' = '$count' ] && grep -q '\"particles_outside_mesh\": 0,' '$work/scale_$scale/o/summary.json'"
+done
+expect_error "dx from the origin" generate "$mesh" --dx 8 --translate 1e20,0,0
+expect_error "--dx" generate "$mesh" --dx 1e-70 --scale 1e-69
+
+# --tolerance on a plate 3 dx thick, which has no interior particle (phi < -2h): the interior
+# residual of nothing once stopped it at step 0 as "converged" with particles outside the mesh.
+brick_stl() { # brick_stl PATH HX HY HZ: an ASCII STL of the box [-HX,HX] x [-HY,HY] x [-HZ,HZ]
+    awk -v hx="$2" -v hy="$3" -v hz="$4" 'BEGIN {
+        split("0 1 3 2 4 6 7 5 0 4 5 1 2 3 7 6 0 2 6 4 1 5 7 3", q, " ")
+        print "solid brick"
+        for (f = 0; f < 6; ++f) for (t = 0; t < 2; ++t) {
+            print "facet normal 0 0 0"; print "outer loop"
+            split(t ? "1 3 4" : "1 2 3", c, " ")
+            for (k = 1; k <= 3; ++k) {
+                v = q[4 * f + c[k]]
+                printf "vertex %g %g %g\n", (v >= 4 ? hx : -hx), (v % 4 >= 2 ? hy : -hy), (v % 2 ? hz : -hz)
+            }
+            print "endloop"; print "endfacet"
+        }
+        print "endsolid brick" }' >"$1"
+}
+brick_stl "$work/plate.stl" 20 20 1.5
+expect_error "interior particles" generate "$work/plate.stl" --dx 1 --tolerance 0.05 --out plate
+check "the refused --tolerance run wrote no particle file" bash -c "! find '$work/bad/plate' -name 'particles.*' 2>/dev/null | grep -q ."
+run plate_steps generate "$work/plate.stl" --dx 1 --steps 5 --quiet --out o
+check "the same plate with --steps 5 runs (exit $status)" bash -c "[ $status -eq 0 ] && grep -q '\"converged\": false' '$work/plate_steps/o/summary.json'"
+
 # --- bad input -------------------------------------------------------------------------------
 expect_error "subcommand" frobnicate
 expect_error "subcommand"

@@ -25,10 +25,11 @@ Arrayi unitOffset(int axis)
 } // namespace
 
 LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width, bool edges_have_middles)
-    : spacing_(spacing), band_width_(band_width), middle_normals_(edges_have_middles ? edge_normals : opposing_normals)
+    : spacing_(spacing), storage_unit_(1.0), band_width_(band_width), middle_normals_(edges_have_middles ? edge_normals : opposing_normals)
 {
     if (!(spacing > 0.0) || !std::isfinite(spacing))
         throw InputError("level-set spacing must be a positive finite number");
+    storage_unit_ = storageUnitOf(spacing);
     const BoundingBox box = shape.boundingBox();
     if (box.isEmpty() || !box.lower.allFinite() || !box.upper.allFinite())
         throw InputError("shape '" + shape.name() + "' has an empty or non-finite bounding box");
@@ -83,7 +84,8 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width, bool edges
     };
     forEachBandNode([&](const Arrayi &node, std::size_t here) {
         Vecd normal;
-        phi_[here] = static_cast<StoredReal>(shape.signedDistanceAndNormalWithin(nodePosition(node), band_width, normal));
+        phi_[here] = static_cast<StoredReal>(
+            shape.signedDistanceAndNormalWithin(nodePosition(node), band_width, normal) / storage_unit_);
         gradient_[here] = normal.cast<StoredReal>();
     });
     // Next to the middle of a part thinner than a few nodes, where a neighbour's nearest surface
@@ -115,11 +117,11 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width, bool edges
             const long up = nodeSlot(node + unitOffset(d), far_phi);
             const long down = nodeSlot(node - unitOffset(d), far_phi);
             if (up >= 0 && down >= 0)
-                gradient[d] = (phi_[up] - phi_[down]) / (2.0 * spacing_);
+                gradient[d] = Real(phi_[up] - phi_[down]) * storage_unit_ / (2.0 * spacing_);
             else if (up >= 0)
-                gradient[d] = (phi_[up] - phi_[here]) / spacing_;
+                gradient[d] = Real(phi_[up] - phi_[here]) * storage_unit_ / spacing_;
             else if (down >= 0)
-                gradient[d] = (phi_[here] - phi_[down]) / spacing_;
+                gradient[d] = Real(phi_[here] - phi_[down]) * storage_unit_ / spacing_;
             else
                 gradient[d] = 0.0;
         }
@@ -147,7 +149,7 @@ Real LevelSet::nodeSignedDistance(const Arrayi &node) const
 {
     Real far_phi;
     const long slot = nodeSlot(node, far_phi);
-    return slot >= 0 ? Real(phi_[slot]) : far_phi;
+    return slot >= 0 ? storedSignedDistance(slot) : far_phi;
 }
 
 Vecd LevelSet::nodeNormal(std::size_t slot) const
@@ -208,7 +210,7 @@ bool LevelSet::stencil(const Vecd &point, Stencil &stencil) const
         stencil.slot[corner] = slot;
         if (slot >= 0)
         {
-            stencil.phi[corner] = phi_[slot];
+            stencil.phi[corner] = storedSignedDistance(slot);
             beside_middle = beside_middle || beside_middle_[slot];
         }
     }
@@ -330,8 +332,12 @@ void LevelSet::probe(const Vecd &point, Real &phi, Vecd &normal, Stencil *stenci
 Real LevelSet::distanceToOppositeSurface(const Vecd &point, const Vecd &normal, Real max_distance) const
 {
     const Real step = 0.5 * spacing_;
+    // phi lies within [-far, far] and falls by at least half a step at every step the walk goes on,
+    // so it stops within 4 far / step + 1 steps; the bound holds whatever max_distance or phi is.
+    const long step_limit = static_cast<long>(std::min(4.0 * far_value_ / step, 1.0e6)) + 2;
     Real previous = probeSignedDistance(point);
-    for (Real s = step; s <= max_distance; s += step)
+    long steps = 0;
+    for (Real s = step; s <= max_distance && steps < step_limit; s += step, ++steps)
     {
         const Real phi = probeSignedDistance(point - s * normal);
         // Past the middle, or along it (phi falls by less than half the step: the normal runs

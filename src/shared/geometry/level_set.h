@@ -11,6 +11,7 @@
 #include "bounding_box.h"
 #include "shape.h"
 
+#include <cmath>
 #include <vector>
 
 namespace bodyfit
@@ -27,7 +28,9 @@ class LevelSet
         return n;
     }();
     /** Nodal values are kept in single precision: within the band their error (1e-7 of the band
-     *  width) is far below the interpolation error, and the band takes half the memory. */
+     *  width) is far below the interpolation error, and the band takes half the memory. phi is
+     *  stored in units of storageUnit() (a power of two near the spacing), so that no length a
+     *  double holds overflows or underflows a float, and scaling by it is exact. */
     using StoredReal = float;
     using StoredVector = Eigen::Matrix<float, Dimensions, 1>;
     static constexpr std::size_t bytes_per_node = sizeof(StoredReal) + sizeof(StoredVector) + 1;
@@ -54,6 +57,11 @@ class LevelSet
     Real distanceToOppositeSurface(const Vecd &point, const Vecd &normal, Real max_distance) const;
 
     Real spacing() const { return spacing_; }
+    /** The power of two nearest below the spacing: stored phi is phi / storageUnit(). Fields of
+     *  lengths kept per node by other classes use it too (see MissingNeighbourIntegral). */
+    Real storageUnit() const { return storage_unit_; }
+    /** The power of two at or below a positive finite length. */
+    static Real storageUnitOf(Real length) { return std::ldexp(Real(1), std::ilogb(length)); }
     Real bandWidth() const { return band_width_; }
     std::size_t numberOfBlocks() const { return block_state_.size(); }
     std::size_t numberOfBandBlocks() const { return phi_.size() / nodes_per_block; }
@@ -86,7 +94,7 @@ class LevelSet
     /** Corner `corner` of the cell whose lower node is `cell`, and its multilinear weight for a
      *  point at `fraction` across the cell. */
     static Real cornerNode(const Arrayi &cell, const Vecd &fraction, int corner, Arrayi &node);
-    Real storedSignedDistance(std::size_t slot) const { return phi_[slot]; }
+    Real storedSignedDistance(std::size_t slot) const { return Real(phi_[slot]) * storage_unit_; }
 
   private:
     static constexpr int far_outside = -1;
@@ -99,6 +107,7 @@ class LevelSet
 
     Vecd origin_;
     Real spacing_;
+    Real storage_unit_;
     Real band_width_;
     Real middle_normals_; // cosine below which two nodes' normals lie on two sides of a middle
     Real far_value_;

@@ -32,7 +32,9 @@ Real outsideFraction(Real phi, Real q) { return std::clamp(0.5 + phi / q, 0.0, 1
 } // namespace
 
 MissingNeighbourIntegral::MissingNeighbourIntegral(const LevelSet &level_set, const WendlandC2Kernel &kernel, Real dx)
-    : level_set_(level_set), cutoff_(kernel.cutoffRadius()), whole_integral_across_middles_(level_set.spacing() <= 0.5 * dx * (1.0 + 1e-9))
+    : level_set_(level_set), cutoff_(kernel.cutoffRadius()),
+      whole_integral_across_middles_(level_set.spacing() <= 0.5 * dx * (1.0 + 1e-9)),
+      inverse_storage_unit_(1.0 / level_set.storageUnit())
 {
     plane_integral_table_.resize(plane_integral_samples + 1);
     for (int n = 0; n <= plane_integral_samples; ++n)
@@ -140,7 +142,8 @@ void MissingNeighbourIntegral::computeCorrection(const WendlandC2Kernel &kernel,
                 if (difference != 0.0)
                     sum += difference * p.kernel_gradient_volume;
             }
-            correction_[block_data_[b] * nodes_per_block + (slot - b * nodes_per_block)] = sum.cast<float>();
+            correction_[block_data_[b] * nodes_per_block + (slot - b * nodes_per_block)] =
+                (sum * level_set.storageUnit()).cast<float>();
         });
     });
 }

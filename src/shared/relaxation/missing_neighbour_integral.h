@@ -71,7 +71,8 @@ class MissingNeighbourIntegral
     {
         const long data = block_data_[slot / nodes_per_block];
         return data < 0 ? Vecd(Vecd::Zero())
-                        : Vecd(correction_[data * nodes_per_block + slot % nodes_per_block].cast<Real>());
+                        : Vecd(correction_[data * nodes_per_block + slot % nodes_per_block].cast<Real>() *
+                               inverse_storage_unit_);
     }
     Vecd nodeIntegral(std::size_t slot) const
     {
@@ -85,6 +86,9 @@ class MissingNeighbourIntegral
     bool whole_integral_across_middles_;
     std::vector<Real> plane_integral_table_;         // F at equal steps over [0, cutoff]
     std::vector<long> block_data_;                   // per stored level-set block: its data, or -1
+    // D (an inverse length) times the level set's storage unit, so that the float holds it for
+    // any spacing a double holds; the unit is a power of two, so scaling back is exact.
+    Real inverse_storage_unit_;
     std::vector<LevelSet::StoredVector> correction_; // D at the nodes of the blocks with data
 };
 } // namespace bodyfit
