@@ -107,7 +107,8 @@ struct GeneratedBody
 GeneratedBody generateBody(const GenerateOptions &options, GenerationObserver &observer);
 
 /** Calls f(name, value) for every figure of d, under the names summary.json gives them; value is
- *  an int, a std::uint64_t or a double. */
+ *  an int, a std::uint64_t or a double. D_avg and particles_outside_level_set are measured on the
+ *  level set, the *_exact figures on the mesh itself (see RelaxationDiagnostics). */
 template <typename Function>
 void forEachDiagnostic(const bodyfit::RelaxationDiagnostics &d, Function &&f)
 {
@@ -116,6 +117,8 @@ void forEachDiagnostic(const bodyfit::RelaxationDiagnostics &d, Function &&f)
     f("surface_particles", std::uint64_t(d.surface_particles));
     f("interior_particles", std::uint64_t(d.interior_particles));
     f("D_avg", d.surface_distance);
+    f("surface_particles_exact", std::uint64_t(d.surface_particles_exact));
+    f("D_avg_exact", d.surface_distance_exact);
     f("residual_interior", d.residual_interior);
     f("residual_surface", d.residual_surface);
     f("spacing_mean", d.spacing_mean);
@@ -124,6 +127,7 @@ void forEachDiagnostic(const bodyfit::RelaxationDiagnostics &d, Function &&f)
     f("max_acceleration", d.max_acceleration);
     f("kinetic_energy", d.kinetic_energy);
     f("particles_outside_level_set", std::uint64_t(d.particles_outside));
+    f("particles_outside_exact", std::uint64_t(d.particles_outside_exact));
 }
 
 /** "%.6g" (or digits significant digits). */

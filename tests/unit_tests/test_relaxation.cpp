@@ -1,3 +1,4 @@
+#include "ball_shape.h"
 #include "icosphere.h"
 #include "lattice_generator.h"
 #include "relaxation_diagnostics.h"
@@ -68,6 +69,33 @@ TEST(Relaxation, KernelGradientSumVanishesInsideAPerfectLattice)
     EXPECT_NEAR(d.spacing_mean, 1.0, 1e-12);
     EXPECT_NEAR(d.spacing_min, 1.0, 1e-12);
     EXPECT_EQ(d.particles_outside, 0u);
+}
+
+TEST(Relaxation, DiagnosticsMeasureTheSurfaceLayerAgainstTheExactShape)
+{
+    // Particles 0.6 dx below the surface of a ball, one 0.2 dx outside it and one at the centre:
+    // against the ball itself the layer is 0.1 dx too deep, the outside one 0.7 dx off.
+    const Real dx = 0.5, radius = 5.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    auto ball = std::make_shared<BallShape>("ball", Vecd::Zero(), radius);
+    SPHBody body(system, "ball", std::make_shared<LevelSetShape>(ball, dx));
+    const std::size_t layer = 400;
+    BaseParticles &particles = body.particles();
+    particles.resize(layer + 2);
+    for (std::size_t i = 0; i < layer; ++i) // a Fibonacci lattice on the sphere
+    {
+        const Real z = 1.0 - (2.0 * i + 1.0) / layer, r = std::sqrt(1.0 - z * z), angle = 2.39996323 * i;
+        particles.positions()[i] = (radius - 0.6 * dx) * Vecd(r * std::cos(angle), r * std::sin(angle), z);
+    }
+    particles.positions()[layer] = (radius + 0.2 * dx) * Vecd(0.0, 0.6, 0.8);
+    particles.positions()[layer + 1] = Vecd::Zero();
+    for (Real &v : particles.volumes())
+        v = latticeCellVolume(dx);
+    InnerRelation inner(body);
+    const RelaxationDiagnostics d = measureRelaxation(inner, 0, 0.0);
+    EXPECT_EQ(d.surface_particles_exact, layer + 1);
+    EXPECT_NEAR(d.surface_distance_exact, (0.1 * layer + 0.7) / (layer + 1), 1e-9);
+    EXPECT_EQ(d.particles_outside_exact, 1u);
 }
 
 TEST(Relaxation, StableTimeStepTakesADisplacedLatticeParticlePartWayBack)

@@ -20,12 +20,15 @@ void printRunSummary(std::ostream &out, const std::vector<std::pair<std::string,
         std::snprintf(line, sizeof(line), "  %-34s %12.6g %12.6g\n", name, a, b);
         out << line;
     };
-    row("D_avg / dx (surface layer)", start.surface_distance, end.surface_distance);
+    row("D_avg / dx, exact surface", start.surface_distance_exact, end.surface_distance_exact);
+    row("D_avg / dx, level set", start.surface_distance, end.surface_distance);
     row("residual, interior", start.residual_interior, end.residual_interior);
     row("residual, surface layer", start.residual_surface, end.residual_surface);
     row("spacing mean / dx", start.spacing_mean, end.spacing_mean);
     row("spacing std / mean", start.spacing_relative_std, end.spacing_relative_std);
     row("spacing min / dx", start.spacing_min, end.spacing_min);
+    row("particles outside the exact shape", double(start.particles_outside_exact),
+        double(end.particles_outside_exact));
     row("particles outside phi = 0", double(start.particles_outside), double(end.particles_outside));
 }
 

@@ -16,15 +16,18 @@ namespace
 /** Per-particle sums, combined in a fixed order so the figures do not depend on threads. */
 struct Accumulator
 {
-    double surface_distance = 0, residual_interior = 0, residual_surface = 0;
+    double surface_distance = 0, surface_distance_exact = 0, residual_interior = 0, residual_surface = 0;
     double spacing = 0, spacing_squared = 0, spacing_min = std::numeric_limits<double>::max();
     double with_neighbour = 0; // the particles a spacing is measured for
     double kinetic_energy = 0, max_acceleration_squared = 0;
-    std::size_t surface = 0, interior = 0, outside = 0;
+    std::size_t surface = 0, interior = 0, outside = 0, surface_exact = 0, outside_exact = 0;
 
     void merge(const Accumulator &o)
     {
         surface_distance += o.surface_distance;
+        surface_distance_exact += o.surface_distance_exact;
+        surface_exact += o.surface_exact;
+        outside_exact += o.outside_exact;
         residual_interior += o.residual_interior;
         residual_surface += o.residual_surface;
         spacing += o.spacing;
@@ -51,7 +54,11 @@ RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real las
     auto &normal = particles.registerVariable<Vecd>("Normal", Vecd::Zero());
     const WendlandC2Kernel &kernel = body.kernel();
     const LevelSet &level_set = body.shape().levelSet();
+    const Shape &exact_shape = body.shape().exactShape();
     const Real dx = body.dx();
+    // The exact shape is asked only near the surface: the level set is off by far less than dx,
+    // so a particle deeper than this by the level set is neither in the exact layer nor outside.
+    const Real exact_band = -2.0 * dx, exact_reach = 3.0 * dx;
     const Real interior_phi = -2.0 * kernel.smoothingLength();
 
     inner.update();
@@ -69,14 +76,28 @@ RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real las
                         gradient_sum += (volumes[j] * kernel.dW(distance) / distance) * displacement;
                 });
                 const double residual = gradient_sum.norm() * dx;
+                // The depth bounding aims at: dx/2, or the middle of a part thinner than dx.
+                const auto target = [&] {
+                    return phi[i] >= -0.5 * dx
+                               ? SurfaceBounding::targetDepth(level_set, positions[i], phi[i], normal[i], dx)
+                               : 0.5 * dx;
+                };
                 if (phi[i] >= -dx)
                 {
                     ++sum.surface;
-                    const Real target = phi[i] >= -0.5 * dx
-                                            ? SurfaceBounding::targetDepth(level_set, positions[i], phi[i], normal[i], dx)
-                                            : 0.5 * dx;
-                    sum.surface_distance += std::abs(phi[i] + target) / dx;
+                    sum.surface_distance += std::abs(phi[i] + target()) / dx;
                     sum.residual_surface += residual;
+                }
+                if (phi[i] >= exact_band)
+                {
+                    const Real d = exact_shape.signedDistanceWithin(positions[i], exact_reach);
+                    if (d >= -dx)
+                    {
+                        ++sum.surface_exact;
+                        sum.surface_distance_exact += std::abs(d + target()) / dx;
+                    }
+                    if (d > 0.0)
+                        ++sum.outside_exact;
                 }
                 if (phi[i] < interior_phi)
                 {
@@ -120,36 +141,41 @@ RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real las
     d.spacing_relative_std = d.spacing_mean > 0 ? std::sqrt(variance) / d.spacing_mean : 0.0;
     d.spacing_min = total.spacing_min < std::numeric_limits<double>::max() ? total.spacing_min : 0.0;
     d.particles_outside = total.outside;
+    d.surface_particles_exact = total.surface_exact;
+    d.surface_distance_exact = total.surface_exact ? total.surface_distance_exact / total.surface_exact : 0.0;
+    d.particles_outside_exact = total.outside_exact;
     return d;
 }
 
 std::string RelaxationDiagnostics::csvHeader()
 {
     return "step,particles,surface_particles,interior_particles,D_avg,kinetic_energy,max_acceleration,"
-           "residual_interior,residual_surface,spacing_mean,spacing_std_over_mean,spacing_min,particles_outside";
+           "residual_interior,residual_surface,spacing_mean,spacing_std_over_mean,spacing_min,particles_outside,"
+           "surface_particles_exact,D_avg_exact,particles_outside_exact";
 }
 
 std::string RelaxationDiagnostics::csvRow() const
 {
     char line[512];
-    std::snprintf(line, sizeof(line), "%d,%zu,%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu", step, particles,
-                  surface_particles, interior_particles, surface_distance, kinetic_energy, max_acceleration,
-                  residual_interior, residual_surface, spacing_mean, spacing_relative_std, spacing_min,
-                  particles_outside);
+    std::snprintf(line, sizeof(line), "%d,%zu,%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%.9g,%zu", step,
+                  particles, surface_particles, interior_particles, surface_distance, kinetic_energy,
+                  max_acceleration, residual_interior, residual_surface, spacing_mean, spacing_relative_std,
+                  spacing_min, particles_outside, surface_particles_exact, surface_distance_exact,
+                  particles_outside_exact);
     return line;
 }
 
 std::string RelaxationDiagnostics::tableHeader()
 {
-    return " step   D_avg/dx   res_int    res_surf   spacing  std/mean  min/dx   max|a|      E_kin      outside";
+    return " step   D_avg/dx   D_exact    res_int    res_surf   spacing  std/mean  min/dx   max|a|      E_kin      outside";
 }
 
 std::string RelaxationDiagnostics::tableRow() const
 {
     char line[256];
-    std::snprintf(line, sizeof(line), "%5d  %9.5f  %9.6f  %9.6f  %7.4f  %7.4f  %7.4f  %10.4g  %10.4g  %6zu", step,
-                  surface_distance, residual_interior, residual_surface, spacing_mean, spacing_relative_std,
-                  spacing_min, max_acceleration, kinetic_energy, particles_outside);
+    std::snprintf(line, sizeof(line), "%5d  %9.5f  %9.5f  %9.6f  %9.6f  %7.4f  %7.4f  %7.4f  %10.4g  %10.4g  %6zu",
+                  step, surface_distance, surface_distance_exact, residual_interior, residual_surface, spacing_mean,
+                  spacing_relative_std, spacing_min, max_acceleration, kinetic_energy, particles_outside_exact);
     return line;
 }
 

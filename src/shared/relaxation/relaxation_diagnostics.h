@@ -1,6 +1,10 @@
 // How good a particle distribution is, in the measures of the CAD-BPG paper: how well the
 // surface layer sits on phi = -dx/2, how close the kernel sums are to zero-order consistency,
 // and how even the nearest-neighbour spacing is. All lengths are in units of dx.
+// The surface layer's depth is measured twice: on the level set the particles were relaxed with,
+// and on the exact shape the level set samples (a mesh's point-triangle distance signed by its
+// inside test, a primitive's own distance): the level set's figure cannot show the level set's
+// own error, which puts the layer too deep or too shallow wherever it misjudges the distance.
 #pragma once
 
 #include "inner_relation.h"
@@ -27,6 +31,11 @@ struct RelaxationDiagnostics
     double spacing_relative_std = 0;
     double spacing_min = 0;
     std::size_t particles_outside = 0;  // phi > 0
+    // Against the exact shape (d its signed distance): the layer d >= -dx, its mean |d + depth|
+    // with the depth bounding aims at (as for D_avg), and the particles it does not contain.
+    std::size_t surface_particles_exact = 0;
+    double surface_distance_exact = 0;  // D_avg_exact
+    std::size_t particles_outside_exact = 0;
 
     static std::string csvHeader();
     std::string csvRow() const;
