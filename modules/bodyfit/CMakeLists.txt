@@ -8,7 +8,7 @@ target_link_libraries(bodyfit_generator PUBLIC bodyfit)
 target_compile_definitions(bodyfit_generator PRIVATE BODYFIT_VERSION="${PROJECT_VERSION}")
 target_compile_options(bodyfit_generator PRIVATE -Wall -Wextra)
 
-add_library(bodyfit_cli_core STATIC generate.cpp json_writer.cpp progress.cpp)
+add_library(bodyfit_cli_core STATIC generate.cpp json_writer.cpp progress.cpp file_checksum.cpp output_folder.cpp)
 target_link_libraries(bodyfit_cli_core PUBLIC bodyfit_generator)
 target_compile_options(bodyfit_cli_core PRIVATE -Wall -Wextra)
 
@@ -27,5 +27,9 @@ if(BODYFIT_BUILD_TESTS)
   add_test(NAME bodyfit_cli
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_cli.sh $<TARGET_FILE:bodyfit_cli>
                    ${CMAKE_SOURCE_DIR}/assets/sphere_R40.stl ${CMAKE_CURRENT_BINARY_DIR}/cli_test)
-  set_tests_properties(bodyfit_cli bodyfit_cli_unit_tests PROPERTIES LABELS "cli" TIMEOUT 120)
+  # Two runs on one --out, runs killed while they write: one consistent set of files.
+  add_test(NAME bodyfit_cli_output_set
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_output_set.sh $<TARGET_FILE:bodyfit_cli>
+                   ${CMAKE_SOURCE_DIR}/assets/sphere_R40.stl ${CMAKE_CURRENT_BINARY_DIR}/output_set_test)
+  set_tests_properties(bodyfit_cli bodyfit_cli_unit_tests bodyfit_cli_output_set PROPERTIES LABELS "cli" TIMEOUT 120)
 endif()

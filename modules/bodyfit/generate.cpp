@@ -1,6 +1,8 @@
 #include "generate.h"
 #include "body_generation.h"
+#include "file_checksum.h"
 #include "json_writer.h"
+#include "output_folder.h"
 #include "progress.h"
 
 #include "atomic_file.h"
@@ -141,6 +143,7 @@ struct RunRecord
     double level_set_bytes = 0;
     const DiagnosticsHistory *history = nullptr;
     std::vector<std::pair<std::string, std::string>> files; // what, file name in the output folder
+    std::vector<std::pair<std::string, FileChecksum>> checksums; // file name, its size and checksum
 };
 
 void writeSummaryJson(const std::string &path, const RunRecord &run)
@@ -229,6 +232,17 @@ void writeSummaryJson(const std::string &path, const RunRecord &run)
     for (const auto &[what, name] : run.files)
         json.member(what, name);
     json.endObject();
+    // Each file beside this summary with its size and 64-bit FNV-1a checksum (file_checksum.h):
+    // a file that does not match belongs to no run this summary describes.
+    json.key("file_checksums").beginObject();
+    for (const auto &[name, sum] : run.checksums)
+    {
+        json.key(name).beginObject();
+        json.member("bytes", sum.bytes);
+        json.member("fnv1a64", sum.hex());
+        json.endObject();
+    }
+    json.endObject();
     json.endObject();
     file.commit();
 }
@@ -310,10 +324,11 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
         line(out, "fits in memory", "yes");
         return exit_success;
     }
+    // The folder is made and locked before the mesh is read: a bad or busy --out fails at once.
+    OutputFolder folder(options.output);
     ProgressObserver observer(progress);
     const GeneratedBody generated = generateBody(options, observer);
     Timer timer;
-    const SPHSystem &system = *generated.system;
     RunRecord run;
     run.options = &generated.plan.options;
     run.mesh = generated.plan.mesh_facts;
@@ -331,12 +346,15 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
     run.level_set_bytes = generated.level_set_bytes;
     const DiagnosticsHistory &history = generated.history;
 
-    // Output: each file whole or absent; summary.json last.
+    // Output: every file whole in the staging folder, then the set moved into place, summary.json
+    // last (output_folder.h).
     {
         WritingFiles writing;
         const auto writeFile = [&](const std::string &what, const std::string &file_name, const auto &writer) {
-            writer(system.outputPath(file_name));
+            const std::string path = folder.stagingPath(file_name);
+            writer(path);
             run.files.emplace_back(what, file_name);
+            run.checksums.emplace_back(file_name, checksumOfFile(path));
             writing.throwIfInterrupted();
         };
         const BaseParticles &particles = generated.body->particles();
@@ -347,7 +365,8 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
             else if (format == "csv")
                 writeFile("csv", "particles.csv", [&](const std::string &p) { writeParticlesCsv(p, particles); });
             else if (format == "reload")
-                writeFile("reload", "particles.reload", [&](const std::string &p) { writeReloadFile(p, particles); });
+                writeFile("reload", "particles.reload",
+                          [&](const std::string &p) { writeReloadFile(p, particles, reloadIdentityOf(*generated.body)); });
             else if (format == "ply")
                 writeFile("ply", "particles.ply", [&](const std::string &p) { writeParticlesPly(p, particles); });
             else if (format == "h5part")
@@ -360,8 +379,12 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
         run.total_seconds = total_timer.lap();
         run.history = &history;
         run.files.emplace_back("summary", "summary.json");
-        writeSummaryJson(system.outputPath("summary.json"), run);
+        writeSummaryJson(folder.stagingPath("summary.json"), run);
         writing.throwIfInterrupted();
+        std::vector<std::string> names;
+        for (const auto &file : run.files)
+            names.push_back(file.second);
+        folder.publish(names);
     }
     printSummary(out, run, options.output);
     return exit_success;

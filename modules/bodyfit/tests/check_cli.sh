@@ -88,7 +88,10 @@ check "summary.json has the timings" grep -q '"level_set"' "$out/summary.json"
 check "summary.json says 20 steps ran" grep -q '"steps_run": 20,' "$out/summary.json"
 check "particles.csv has a header and one row per particle" \
     bash -c "[ \$(wc -l <'$out/particles.csv') -eq $((count + 1)) ] && head -1 '$out/particles.csv' | grep -q '^x,y,z,volume'"
-check "particles.reload has its exact size" [ "$(stat -c %s "$out/particles.reload")" -eq $((30 + count * 32)) ]
+# header 30, identity (version 2): name length 4 + "sphere_R40" 10 + dx and the domain's corners 56.
+check "particles.reload has its exact size" [ "$(stat -c %s "$out/particles.reload")" -eq $((100 + count * 32)) ]
+check "particles.reload is format version 2 and names its body" \
+    bash -c "[ \"\$(od -An -tu4 -j14 -N4 '$out/particles.reload' | tr -d ' ')\" = 2 ] && head -c 100 '$out/particles.reload' | grep -aq sphere_R40"
 check "particles.ply has a PLY header for the particles" \
     bash -c "head -c 300 '$out/particles.ply' | grep -aq 'element vertex $count' && head -c 40 '$out/particles.ply' | grep -aq 'binary_little_endian 1.0'"
 # particles.h5part read by h5py (Debian's python3-h5py, which bodyfit.sh installs; the pyenv python3

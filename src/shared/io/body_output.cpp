@@ -3,6 +3,16 @@
 
 namespace bodyfit
 {
+ReloadIdentity reloadIdentityOf(const SPHBody &body)
+{
+    ReloadIdentity identity;
+    identity.known = true;
+    identity.body_name = body.name();
+    identity.dx = body.dx();
+    identity.domain = body.system().domain();
+    return identity;
+}
+
 std::vector<std::string> writeRelaxationOutput(const SPHBody &body, const DiagnosticsHistory &history,
                                                const std::string &prefix)
 {
@@ -14,7 +24,7 @@ std::vector<std::string> writeRelaxationOutput(const SPHBody &body, const Diagno
     history.writeCsv(files[0]);
     writeParticlesVtp(files[1], body.particles());
     writeParticlesCsv(files[2], body.particles());
-    writeReloadFile(files[3], body.particles());
+    writeReloadFile(files[3], body.particles(), reloadIdentityOf(body));
     return files;
 }
 } // namespace bodyfit

@@ -5,6 +5,7 @@
 //   <prefix>_history.csv       the diagnostics history
 #pragma once
 
+#include "particle_output.h"
 #include "relaxation_diagnostics.h"
 #include "sph_body.h"
 
@@ -13,6 +14,9 @@
 
 namespace bodyfit
 {
+/** What a reload file of the body records about it: its name, dx and its system's domain. */
+ReloadIdentity reloadIdentityOf(const SPHBody &body);
+
 /** Writes the four files; returns their paths, in the order listed above (history first). */
 std::vector<std::string> writeRelaxationOutput(const SPHBody &body, const DiagnosticsHistory &history,
                                                const std::string &prefix);

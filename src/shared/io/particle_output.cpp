@@ -24,7 +24,8 @@ static_assert(sizeof(Real) == 8 && std::numeric_limits<Real>::is_iec559, "Real m
 
 constexpr char kReloadMagic[] = "BODYFIT-RELOAD";
 constexpr std::size_t kReloadMagicSize = sizeof(kReloadMagic) - 1;
-constexpr std::uint32_t kReloadVersion = 1;
+constexpr std::uint32_t kReloadVersion = 2, kReloadVersionWithoutIdentity = 1;
+constexpr std::uint32_t kReloadLongestName = 4096;
 constexpr std::uint64_t kReloadHeaderSize = kReloadMagicSize + 4 + 4 + 8;
 constexpr std::uint64_t kReloadBytesPerParticle = (Dimensions + 1) * sizeof(Real);
 constexpr const char *kAxisNames[] = {"x", "y", "z"};
@@ -306,14 +307,26 @@ void writeParticlesCsv(const std::string &path, const BaseParticles &particles)
     file.commit();
 }
 
-void writeReloadFile(const std::string &path, const BaseParticles &particles)
+void writeReloadFile(const std::string &path, const BaseParticles &particles, const ReloadIdentity &identity)
 {
+    if (identity.known && identity.body_name.size() > kReloadLongestName)
+        throw InputError("reload file '" + path + "': the body's name is longer than " +
+                         std::to_string(kReloadLongestName) + " bytes");
     AtomicFileWriter file(path);
     LittleEndianWriter writer(file.stream());
     writer.putBytes(kReloadMagic, kReloadMagicSize);
-    writer.putUint32(kReloadVersion);
+    writer.putUint32(identity.known ? kReloadVersion : kReloadVersionWithoutIdentity);
     writer.putUint32(static_cast<std::uint32_t>(Dimensions));
     writer.putUint64(particles.size());
+    if (identity.known)
+    {
+        writer.putUint32(static_cast<std::uint32_t>(identity.body_name.size()));
+        writer.putBytes(identity.body_name.data(), identity.body_name.size());
+        writer.putReal(identity.dx);
+        for (const Vecd *corner : {&identity.domain.lower, &identity.domain.upper})
+            for (int d = 0; d < Dimensions; ++d)
+                writer.putReal((*corner)[d]);
+    }
     for (const Vecd &position : particles.positions())
         for (int d = 0; d < Dimensions; ++d)
             writer.putReal(position[d]);
@@ -323,7 +336,7 @@ void writeReloadFile(const std::string &path, const BaseParticles &particles)
     file.commit();
 }
 
-void readReloadFile(const std::string &path, BaseParticles &particles)
+void readReloadFile(const std::string &path, BaseParticles &particles, ReloadIdentity *identity_read)
 {
     const std::string what = "reload file '" + path + "'";
     std::error_code error;
@@ -356,18 +369,48 @@ void readReloadFile(const std::string &path, BaseParticles &particles)
     const std::uint32_t version = decodeUint32(header + kReloadMagicSize);
     const std::uint32_t dimension = decodeUint32(header + kReloadMagicSize + 4);
     const std::uint64_t count = decodeUint64(header + kReloadMagicSize + 8);
-    if (version != kReloadVersion)
-        throw InputError(what + " has format version " + std::to_string(version) + "; this build reads version " +
-                         std::to_string(kReloadVersion));
+    if (version != kReloadVersion && version != kReloadVersionWithoutIdentity)
+        throw InputError(what + " has format version " + std::to_string(version) + "; this build reads versions " +
+                         std::to_string(kReloadVersionWithoutIdentity) + " and " + std::to_string(kReloadVersion));
     if (dimension != static_cast<std::uint32_t>(Dimensions))
         throw InputError(what + " holds " + std::to_string(dimension) + "-D particles but this is a " +
                          std::to_string(Dimensions) + "-D build");
-    const std::uint64_t max_count = (std::numeric_limits<std::uint64_t>::max() - kReloadHeaderSize) /
+    // Version 2: the identity between the header and the particles.
+    ReloadIdentity identity;
+    std::uint64_t header_size = kReloadHeaderSize;
+    if (version == kReloadVersion)
+    {
+        unsigned char length_bytes[4] = {};
+        if (actual < header_size + 4 || !in.read(reinterpret_cast<char *>(length_bytes), 4))
+            throw InputError(what + " is truncated: its header ends before the body's identity");
+        const std::uint32_t length = decodeUint32(length_bytes);
+        if (length > kReloadLongestName)
+            throw InputError(what + " is corrupt: it declares a body name of " + std::to_string(length) + " bytes");
+        const std::uint64_t identity_size = 4 + std::uint64_t(length) + (1 + 2 * Dimensions) * sizeof(Real);
+        if (actual < header_size + identity_size)
+            throw InputError(what + " is truncated: expected at least " + std::to_string(header_size + identity_size) +
+                             " bytes for the header and the body's identity, found " + std::to_string(actual) + " bytes");
+        std::vector<unsigned char> bytes(identity_size - 4);
+        in.read(reinterpret_cast<char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+        if (!in)
+            throw InputError("cannot read " + what);
+        identity.known = true;
+        identity.body_name.assign(reinterpret_cast<const char *>(bytes.data()), length);
+        const unsigned char *reals = bytes.data() + length;
+        identity.dx = decodeReal(reals);
+        for (int d = 0; d < Dimensions; ++d)
+        {
+            identity.domain.lower[d] = decodeReal(reals + 8 * (1 + d));
+            identity.domain.upper[d] = decodeReal(reals + 8 * (1 + Dimensions + d));
+        }
+        header_size += identity_size;
+    }
+    const std::uint64_t max_count = (std::numeric_limits<std::uint64_t>::max() - header_size) /
                                     kReloadBytesPerParticle;
     if (count > max_count)
         throw InputError(what + " is corrupt: it declares " + std::to_string(count) +
                          " particles, more than any file can hold (file has " + std::to_string(actual) + " bytes)");
-    const std::uint64_t expected = kReloadHeaderSize + count * kReloadBytesPerParticle;
+    const std::uint64_t expected = header_size + count * kReloadBytesPerParticle;
     if (actual != expected)
         throw InputError(what + (actual < expected ? " is truncated" : " has trailing data") + ": expected " +
                          std::to_string(expected) + " bytes for " + std::to_string(count) + " particles, found " +
@@ -379,7 +422,7 @@ void readReloadFile(const std::string &path, BaseParticles &particles)
     std::vector<unsigned char> chunk;
     std::uint64_t value_index = 0;
     const std::uint64_t position_values = count * Dimensions;
-    std::uint64_t remaining = expected - kReloadHeaderSize;
+    std::uint64_t remaining = expected - header_size;
     while (remaining > 0)
     {
         const std::size_t size = static_cast<std::size_t>(std::min<std::uint64_t>(remaining, kBufferSize));
@@ -410,5 +453,7 @@ void readReloadFile(const std::string &path, BaseParticles &particles)
     particles.resize(count);
     particles.positions().swap(positions);
     particles.volumes().swap(volumes);
+    if (identity_read)
+        *identity_read = identity;
 }
 } // namespace bodyfit

@@ -1,14 +1,53 @@
 #include "particle_reload.h"
+#include "body_output.h"
 #include "particle_output.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace bodyfit
 {
+namespace
+{
+std::string formatReal(Real value)
+{
+    std::ostringstream text;
+    text.precision(6);
+    text << value;
+    return text.str();
+}
+} // namespace
+
 void reloadParticles(SPHBody &body, const std::string &path)
 {
     BaseParticles read;
-    readReloadFile(path, read);
+    ReloadIdentity file;
+    readReloadFile(path, read, &file);
+    if (file.known)
+    {
+        const ReloadIdentity body_identity = reloadIdentityOf(body);
+        // dx and the domain come from the same options and mesh in both runs, so they agree to
+        // rounding; a translated body or another spacing differs by far more than this.
+        const Real tolerance = 1e-9 * body.dx();
+        std::string mismatch;
+        if (file.body_name != body_identity.body_name)
+            mismatch = "the file holds body '" + file.body_name + "'";
+        else if (!(std::abs(file.dx - body_identity.dx) <= tolerance))
+            mismatch = "the file's dx is " + formatReal(file.dx) + ", the body's " + formatReal(body_identity.dx);
+        else if (!((file.domain.lower - body_identity.domain.lower).cwiseAbs().maxCoeff() <= tolerance &&
+                   (file.domain.upper - body_identity.domain.upper).cwiseAbs().maxCoeff() <= tolerance))
+        {
+            std::ostringstream text;
+            text.precision(6);
+            text << "the file's domain is (" << file.domain.lower.transpose() << ") to (" << file.domain.upper.transpose()
+                 << "), the body's (" << body_identity.domain.lower.transpose() << ") to ("
+                 << body_identity.domain.upper.transpose() << ")";
+            mismatch = text.str();
+        }
+        if (!mismatch.empty())
+            throw InputError(path + ": a reload file of another body, spacing or domain: " + mismatch +
+                             " (this is body '" + body.name() + "' at dx = " + formatReal(body.dx()) + ")");
+    }
     BoundingBox allowed = body.system().domain();
     if (body.hasShape())
     {

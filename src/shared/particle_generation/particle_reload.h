@@ -1,6 +1,8 @@
 // Particles of a body from a reload file written by an earlier run, checked against the body:
-// a particle outside the system's domain, or farther than a spacing outside the body's shape box,
-// belongs to another body or another domain, and the file is refused.
+// a file whose identity (format version 2: body name, dx, domain) is not the body's, or a
+// particle outside the system's domain or farther than a spacing outside the body's shape box,
+// belongs to another body or another domain, and the file is refused. Version-1 files carry no
+// identity and are checked by their particles' positions only.
 #pragma once
 
 #include "sph_body.h"

@@ -1,0 +1,98 @@
+#include "output_folder.h"
+
+#include "atomic_file.h"
+#include "bodyfit_error.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <sys/file.h>
+#include <system_error>
+#include <unistd.h>
+
+namespace bodyfit_cli
+{
+namespace
+{
+const char staging_prefix[] = ".bodyfit-staging-";
+}
+
+const std::vector<std::string> &OutputFolder::knownFileNames()
+{
+    static const std::vector<std::string> names{"particles.vtp", "particles.csv",    "particles.reload",
+                                                "particles.ply", "particles.h5part", "history.csv",
+                                                "summary.json"};
+    return names;
+}
+
+OutputFolder::OutputFolder(const std::string &path) : path_(path)
+{
+    if (path.empty())
+        throw bodyfit::InputError("--out is empty: give the output folder's name");
+    std::error_code error;
+    if (std::filesystem::exists(path, error) && !std::filesystem::is_directory(path, error))
+        throw bodyfit::InputError("output folder '" + path + "' is a file, not a folder");
+    bodyfit::createDirectories(path);
+    descriptor_ = ::open(path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (descriptor_ < 0)
+        throw bodyfit::InputError("cannot open output folder '" + path + "': " + std::strerror(errno));
+    if (::flock(descriptor_, LOCK_EX | LOCK_NB) != 0)
+    {
+        const int reason = errno;
+        ::close(descriptor_);
+        descriptor_ = -1;
+        if (reason == EWOULDBLOCK)
+            throw bodyfit::InputError("output folder '" + path +
+                                      "' is in use by another bodyfit run: wait for it or choose another --out");
+        throw bodyfit::InputError("cannot lock output folder '" + path + "': " + std::strerror(reason));
+    }
+    // Staging folders of runs killed before they published: nobody holds them now.
+    for (const auto &entry : std::filesystem::directory_iterator(path, error))
+        if (entry.path().filename().string().rfind(staging_prefix, 0) == 0)
+            std::filesystem::remove_all(entry.path(), error);
+    staging_ = (std::filesystem::path(path) / (staging_prefix + std::to_string(::getpid()))).string();
+    bodyfit::createDirectories(staging_);
+}
+
+OutputFolder::~OutputFolder()
+{
+    std::error_code error;
+    if (!staging_.empty())
+        std::filesystem::remove_all(staging_, error);
+    if (descriptor_ >= 0)
+        ::close(descriptor_); // releases the lock
+}
+
+std::string OutputFolder::stagingPath(const std::string &file_name)
+{
+    return (std::filesystem::path(staging_) / file_name).string();
+}
+
+void OutputFolder::publish(const std::vector<std::string> &file_names)
+{
+    const std::filesystem::path folder(path_);
+    std::error_code error;
+    const auto staged = [&](const std::string &name) {
+        for (const auto &n : file_names)
+            if (n == name)
+                return true;
+        return false;
+    };
+    std::filesystem::remove(folder / "summary.json", error);
+    for (const std::string &name : knownFileNames())
+        if (!staged(name))
+            std::filesystem::remove(folder / name, error);
+    const auto move = [&](const std::string &name) {
+        std::filesystem::rename(stagingPath(name), folder / name, error);
+        if (error)
+            throw bodyfit::InputError("cannot move '" + stagingPath(name) + "' into output folder '" + path_ +
+                                      "': " + error.message());
+    };
+    for (const std::string &name : file_names)
+        if (name != "summary.json")
+            move(name);
+    if (staged("summary.json"))
+        move("summary.json");
+}
+} // namespace bodyfit_cli

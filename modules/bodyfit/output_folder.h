@@ -1,0 +1,41 @@
+// One run, one consistent set of files in `bodyfit generate`'s --out folder. The run holds an
+// exclusive lock on the folder (flock on the folder itself: no lock file, released by the system
+// when the process ends however it ends), so a second run on a busy folder is refused. Files are
+// written into a staging folder inside it and moved into place only when all are whole: first
+// the previous run's summary.json goes, then every file of the previous set that this run does
+// not write, then the new files, summary.json last. So the folder holds either a whole earlier
+// set with its summary, or files without a summary (a run killed while moving them), never a
+// summary beside files of another run. A staging folder left by a killed run is removed by the
+// next run on the folder.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace bodyfit_cli
+{
+class OutputFolder
+{
+  public:
+    /** Every file name a run may leave in the folder (summary.json last). */
+    static const std::vector<std::string> &knownFileNames();
+
+    /** Creates the folder if missing and locks it; throws bodyfit::InputError naming the folder if
+     *  it cannot be made or another run holds it. */
+    explicit OutputFolder(const std::string &path);
+    ~OutputFolder();
+    OutputFolder(const OutputFolder &) = delete;
+    OutputFolder &operator=(const OutputFolder &) = delete;
+
+    /** Where to write a file of the set before publish(). */
+    std::string stagingPath(const std::string &file_name);
+    /** Moves the staged files into the folder (summary.json last, if staged) and removes those of
+     *  the previous set that were not staged; throws bodyfit::InputError if a move fails. */
+    void publish(const std::vector<std::string> &file_names);
+
+  private:
+    std::string path_;
+    std::string staging_;
+    int descriptor_ = -1;
+};
+} // namespace bodyfit_cli
