@@ -65,9 +65,14 @@ std::vector<std::string> joinValues(int argc, const char *const argv[], int firs
             const std::string next = i + 1 < argc && argv[i + 1] ? argv[i + 1] : "";
             if (i + 1 >= argc || next.rfind("--", 0) == 0)
                 throw InputError("option '" + token + "' needs a value (see 'bodyfit generate --help')");
+            if (trim(next).empty())
+                throw InputError("option '" + token + "' was given an empty value (see 'bodyfit generate --help')");
             token += "=" + next;
             ++i;
         }
+        else if (!token.empty() && token.back() == '=' && isValueOption(token.substr(0, token.size() - 1)))
+            throw InputError("option '" + token.substr(0, token.size() - 1) +
+                             "' was given an empty value (see 'bodyfit generate --help')");
         tokens.push_back(token);
     }
     return tokens;

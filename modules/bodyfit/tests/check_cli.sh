@@ -257,6 +257,20 @@ expect_error "memory" generate "$mesh" --dx 0.001
 expect_error "memory" generate "$mesh" --dx 0.001 --dry-run
 touch "$work/a_file"
 expect_error "output folder" generate "$mesh" --dx 8 --steps 1 --out "$work/a_file/sub"
+# Messages that name the problem in one line.
+printf '<VTKFile type="PolyData"><PolyData><Piece NumberOfPoints="3"' >"$work/cut.vtp"
+expect_error "cut.vtp" generate "$work/cut.vtp" --dx 1
+check "a damaged VTP is one error line (not Simbody's nested exception dump)" \
+    bash -c "[ \$(wc -l <'$work/bad.err') -eq 1 ] && grep -q 'Error parsing Element' '$work/bad.err' && ! grep -q 'SimTK Exception' '$work/bad.err'"
+cp "$mesh" "$work/binary_stl.obj"
+run renamed generate "$work/binary_stl.obj" --dx 8 --dry-run
+check "a binary STL named .obj is read as STL (by its content): 81920 triangles (exit $status)" \
+    bash -c "[ $status -eq 0 ] && grep -q 'triangles  *81920' '$work/renamed.out'"
+expect_error "empty value" generate "$mesh" --dx 8 --out ""
+expect_error "empty value" generate "$mesh" --dx 8 --out=
+expect_error "dx = 200 (" generate "$mesh" --dx 200 --steps 1 --out big_dx
+# The output folder is checked (made and locked) before the mesh is read.
+expect_error "output folder" generate "$work/no_such_mesh.stl" --dx 8 --out "$work/a_file"
 check "bad input left no particle file" bash -c "! find '$work/bad' -name 'particles.*' | grep -q ."
 
 echo "$((checks - failures)) passed, $failures failed"

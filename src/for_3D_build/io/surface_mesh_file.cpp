@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <fstream>
 #include <filesystem>
 
 namespace bodyfit
@@ -19,18 +21,77 @@ std::string lowerCaseExtension(const std::string &path)
     return extension;
 }
 
-SurfaceMesh readThroughSimbody(const std::string &path)
+/** Simbody's exceptions nest every caller's message ("SimTK Exception thrown at ...: Error
+ *  detected by Simbody method ...: ... (Required condition ... was not met.)"); the innermost
+ *  "Error detected by" line says what is wrong with the file. */
+std::string innermostSimbodyMessage(const std::string &what)
+{
+    const std::string marker = "Error detected by Simbody method ";
+    const auto at = what.rfind(marker);
+    if (at == std::string::npos)
+    {
+        const auto end = what.find('\n');
+        return what.substr(0, end);
+    }
+    std::string message = what.substr(at + marker.size());
+    message = message.substr(0, message.find('\n'));
+    const auto colon = message.find("(): ");
+    if (colon != std::string::npos)
+        message = message.substr(colon + 4);
+    while (!message.empty() && (message.back() == ' ' || message.back() == '\r'))
+        message.pop_back();
+    return message;
+}
+
+/** The format by the file's first bytes: a binary STL by its size (84 + 50 n bytes, n from the
+ *  header), "solid" then "facet" for ASCII STL, "<" for VTK XML; otherwise by the extension. A
+ *  binary STL renamed .obj was read as an OBJ with no triangles. */
+std::string formatByContent(const std::string &path, const std::string &extension)
+{
+    std::ifstream in(path, std::ios::binary);
+    char head[512] = {};
+    in.read(head, sizeof(head));
+    const std::size_t got = static_cast<std::size_t>(in.gcount());
+    std::error_code error;
+    const auto size = std::filesystem::file_size(path, error);
+    if (!error && got >= 84 && size >= 84)
+    {
+        const unsigned char *count_bytes = reinterpret_cast<const unsigned char *>(head + 80);
+        const std::uint64_t count = std::uint64_t(count_bytes[0]) | std::uint64_t(count_bytes[1]) << 8 |
+                                    std::uint64_t(count_bytes[2]) << 16 | std::uint64_t(count_bytes[3]) << 24;
+        if (count > 0 && size == 84 + 50 * count)
+            return ".stl";
+    }
+    const std::string text(head, got);
+    const auto first = text.find_first_not_of(" \t\r\n");
+    if (first != std::string::npos)
+    {
+        if (text.compare(first, 5, "solid") == 0 && text.find("facet", first) != std::string::npos)
+            return ".stl";
+        if (text[first] == '<')
+            return ".vtp";
+    }
+    return extension;
+}
+
+SurfaceMesh readThroughSimbody(const std::string &path, const std::string &format)
 {
     if (!std::filesystem::exists(path))
         throw InputError("mesh file '" + path + "' does not exist");
     SimTK::PolygonalMesh polygons;
     try
     {
-        polygons.loadFile(path);
+        if (format == ".vtp")
+            polygons.loadVtpFile(path);
+        else
+        {
+            std::ifstream obj(path);
+            polygons.loadObjFile(obj);
+        }
     }
     catch (const std::exception &e)
     {
-        throw InputError("cannot read mesh file '" + path + "': " + std::string(e.what()));
+        throw InputError("cannot read mesh file '" + path + "': " + innermostSimbodyMessage(e.what()));
     }
     SurfaceMesh mesh;
     for (int v = 0; v < polygons.getNumVertices(); ++v)
@@ -62,11 +123,13 @@ SurfaceMesh readThroughSimbody(const std::string &path)
 
 SurfaceMesh readSurfaceMesh(const std::string &path)
 {
-    const std::string extension = lowerCaseExtension(path);
+    const std::string named = lowerCaseExtension(path);
+    const std::string extension =
+        named == ".stl" || named == ".obj" || named == ".vtp" ? formatByContent(path, named) : named;
     if (extension == ".stl")
         return readStlFile(path);
     if (extension == ".obj" || extension == ".vtp")
-        return readThroughSimbody(path);
+        return readThroughSimbody(path, extension);
     throw InputError("mesh file '" + path + "' has an unknown format '" + extension +
                      "': bodyfit reads .stl (ASCII or binary), .obj and .vtp");
 }

@@ -5,6 +5,8 @@
 
 #include <tbb/parallel_for.h>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace bodyfit
 {
@@ -20,6 +22,14 @@ void latticeRange(const SPHBody &body, Arrayi &lower, Arrayi &upper)
         lower[d] = static_cast<int>(std::floor((box.lower[d] - origin[d]) / dx));
         upper[d] = static_cast<int>(std::ceil((box.upper[d] - origin[d]) / dx));
     }
+}
+
+/** "%.6g": a spacing of 1e-30 or 1e30 in a few characters, not std::to_string's 30 digits. */
+std::string shortReal(Real value)
+{
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.6g", value);
+    return text;
 }
 
 std::uint64_t splitmix64(std::uint64_t x)
@@ -59,7 +69,7 @@ void generateLatticeParticles(SPHBody &body)
     for (const auto &slab : slab_positions)
         total += slab.size();
     if (total == 0)
-        throw InputError("body '" + body.name() + "' holds no lattice cell centre at dx = " + std::to_string(dx) +
+        throw InputError("body '" + body.name() + "' holds no lattice cell centre at dx = " + shortReal(dx) +
                          " (is dx larger than the body, or the mesh inside out?)");
 
     BaseParticles &particles = body.particles();
