@@ -1,3 +1,4 @@
+#include "ball_shape.h"
 #include "composite_shape.h"
 #include "icosphere.h"
 #include "level_set_shape.h"
@@ -131,6 +132,29 @@ TEST(LevelSet, MatchesTheExactDistanceAndNormalOfASphereInTheBand)
     // Deep inside and far outside, the level set keeps only the sign.
     EXPECT_LT(level_set.signedDistance(Vecd::Zero()), -3.0 * dx);
     EXPECT_GT(level_set.signedDistance(Vecd(radius + 20.0, 0.0, 0.0)), 3.0 * dx);
+}
+
+TEST(LevelSet, InterpolatesTheDistanceToACurvedSurfaceWithoutBias)
+{
+    // Multilinear interpolation of the distance to a ball overestimates it by about
+    // h^2 / (6 r) on average (0.008 dx at r = 20 dx), which put the surface layer that deep;
+    // the second-order term leaves a bias of a small fraction of that.
+    const Real dx = 1.0, radius = 20.0;
+    LevelSetShape level_set(std::make_shared<BallShape>("ball", Vecd::Zero(), radius), dx);
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<Real> unit(-1.0, 1.0);
+    Real bias = 0.0, worst = 0.0;
+    const int samples = 20000;
+    for (int n = 0; n < samples; ++n)
+    {
+        const Vecd direction = Vecd(unit(random), unit(random), unit(random)).normalized();
+        const Real exact = -0.5 * dx + 0.5 * dx * unit(random); // the surface layer
+        const Real error = level_set.signedDistance((radius + exact) * direction) - exact;
+        bias += error;
+        worst = std::max(worst, std::abs(error));
+    }
+    EXPECT_LE(std::abs(bias / samples), 0.001 * dx);
+    EXPECT_LE(worst, 0.005 * dx);
 }
 
 TEST(LevelSet, MemoryGrowsWithSurfaceAreaNotVolume)

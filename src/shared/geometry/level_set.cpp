@@ -4,6 +4,7 @@
 #include "mesh_iterators.h"
 
 #include <tbb/parallel_for.h>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -300,10 +301,38 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil
                     interpolated_gradient += corner_weight[c] * corner_gradient[c];
         }
     }
+    // Elsewhere phi is smooth, and interpolation's error, h^2/8 times its curvature at the middle
+    // of a cell, is a bias: on a convex surface phi is overestimated, and bounding to the
+    // interpolated -dx/2 put the surface layer that much deeper. The second-order term takes it out.
+    else if (all_stored)
+        interpolated_phi -= secondOrderCorrection(stencil);
     if (phi)
         *phi = interpolated_phi;
     if (gradient)
         *gradient = interpolated_gradient;
+}
+
+Real LevelSet::secondOrderCorrection(const Stencil &stencil) const
+{
+    // Multilinear interpolation of f errs by sum_d w_d (1 - w_d) h^2 f_dd / 2; f_dd from the
+    // difference of the nodes' differenced gradients along each edge of the cell. The quadratic
+    // model holds where phi bends slowly across a cell: it is taken in full where h |f_dd| is
+    // below 1/8 (a radius of curvature over 8 cells) and faded out by 1/4; nearer an edge or a
+    // corner, where differences of gradients are no curvature, phi is left as interpolated.
+    Real correction = 0.0, bend = 0.0;
+    for (int d = 0; d < Dimensions; ++d)
+    {
+        Real jump = 0.0;
+        for (int c = 0; c < Stencil::corners; ++c)
+            if ((c >> d) & 1)
+                jump += gradient_[stencil.slot[c]][d] - gradient_[stencil.slot[c & ~(1 << d)]][d];
+        jump /= Stencil::corners / 2; // h f_dd
+        const Real w = stencil.fraction[d];
+        correction += 0.5 * w * (1.0 - w) * spacing_ * jump;
+        bend = std::max(bend, std::abs(jump));
+    }
+    const Real full = 0.125, none = 0.25;
+    return correction * std::clamp((none - bend) / (none - full), Real(0), Real(1));
 }
 
 Real LevelSet::probeSignedDistance(const Vecd &point) const

@@ -2,7 +2,8 @@
 // blocks of nodes near the surface: a block whose centre is farther from the surface than the
 // band plus its own half-diagonal keeps one flag (far inside / far outside) instead of data, so
 // memory grows with the surface area. phi and the normal N = grad(phi)/|grad(phi)| are
-// interpolated multilinearly from the nodes, except in the cells that the middle of a thin part
+// interpolated multilinearly from the nodes (phi with a second-order term for its curvature, see
+// secondOrderCorrection()), except in the cells that the middle of a thin part
 // runs through: there they are those of the nearer side (see interpolate()), so a part down to
 // one node across keeps the right normal on either side of its middle.
 #pragma once
@@ -101,6 +102,9 @@ class LevelSet
     static constexpr int far_inside = -2;
 
     void interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil *stencil = nullptr) const;
+    /** The error of multilinear interpolation in the stencil's cell, sum_d w_d (1 - w_d) h^2
+     *  phi_dd / 2, with phi_dd from the nodes' gradients along the cell's edges. */
+    Real secondOrderCorrection(const Stencil &stencil) const;
     /** The cell holding a point and the point's fractions across it; false outside the mesh. */
     bool locateCell(const Vecd &point, Arrayi &cell, Vecd &weight) const;
     Arrayi blockIndex(std::size_t linear) const;

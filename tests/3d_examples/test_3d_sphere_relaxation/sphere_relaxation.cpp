@@ -91,7 +91,10 @@ try
     QualityCheck quality;
     quality.expectNear("particle count / expected", particles / expected, 1.0, 0.02);
     quality.expectAtMost("particles outside the sphere", double(outside), 0.0);
-    quality.expectAtMost("D_avg / dx", end.surface_distance, 0.004);
+    // D_avg against the mesh after 200 steps: 0.0011 at R/20, 0.0019 at R/40, where the layer is
+    // still settling; asserted with half again as margin, elsewhere at 0.003.
+    const double d_avg_bound = run.resolution == 20 ? 0.0017 : run.resolution == 40 ? 0.0029 : 0.003;
+    quality.expectAtMost("D_avg / dx against the mesh", end.surface_distance_exact, d_avg_bound);
     quality.expectAtMost("spacing std / mean", end.spacing_relative_std, 0.04);
     quality.expectAtLeast("minimum spacing / dx", end.spacing_min, 0.8);
     quality.expectAtMost("interior residual", end.residual_interior, 0.001);
