@@ -1,14 +1,17 @@
 // Lengths far from 1 and points far outside a domain: no overflow, no endless loop, and a level
 // set and its missing-neighbour integral that scale exactly with the body (issue 12, item 2).
 #include "ball_shape.h"
+#include "bodyfit_error.h"
 #include "cell_linked_list.h"
 #include "level_set.h"
+#include "memory_estimate.h"
 #include "missing_neighbour_integral.h"
 #include "wendland_c2_kernel.h"
 
 #include <gtest/gtest.h>
 #include <cmath>
 #include <limits>
+#include <string>
 
 using namespace bodyfit;
 
@@ -87,5 +90,25 @@ TEST(LevelSet, StoresDistancesOfAnyScaleWithoutOverflow)
         // An infinite search distance ends too: where phi is flat beyond the band, or at the step bound.
         const Real far = scaled.level_set.distanceToOppositeSurface(point, normal, std::numeric_limits<Real>::infinity());
         EXPECT_TRUE(std::isfinite(far)) << scale;
+    }
+}
+
+TEST(MemoryEstimate, AnEstimateBeyondDoubleRangeIsRefusedWithoutANumber)
+{
+    // A box of 1e200 cubed at dx 1e-200 once reported "would need about -nan GB".
+    for (const double bytes : {std::nan(""), std::numeric_limits<double>::infinity()})
+    {
+        try
+        {
+            requireMemory(bytes, "the particles");
+            ADD_FAILURE() << "no InputError for " << bytes << " bytes";
+        }
+        catch (const InputError &error)
+        {
+            const std::string message = error.what();
+            EXPECT_NE(message.find("more memory than any machine has"), std::string::npos) << message;
+            EXPECT_EQ(message.find("nan"), std::string::npos) << message;
+            EXPECT_EQ(message.find("inf"), std::string::npos) << message;
+        }
     }
 }

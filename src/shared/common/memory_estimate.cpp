@@ -53,6 +53,9 @@ void requireMemoryForParticles(const BoundingBox &box, Real dx, const std::strin
 void requireMemory(double bytes, const std::string &what)
 {
     const double available = availableMemoryBytes();
+    if (!std::isfinite(bytes))
+        throw InputError(what + " would need more memory than any machine has (the estimate overflows): choose a "
+                                "coarser resolution (larger dx)");
     if (!(bytes <= 0.8 * available))
     {
         std::ostringstream message;
