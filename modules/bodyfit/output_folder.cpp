@@ -31,9 +31,11 @@ OutputFolder::OutputFolder(const std::string &path) : path_(path)
     if (path.empty())
         throw bodyfit::InputError("--out is empty: give the output folder's name");
     std::error_code error;
-    if (std::filesystem::exists(path, error) && !std::filesystem::is_directory(path, error))
+    const bool existed = std::filesystem::exists(path, error);
+    if (existed && !std::filesystem::is_directory(path, error))
         throw bodyfit::InputError("output folder '" + path + "' is a file, not a folder");
     bodyfit::createDirectories(path);
+    created_ = !existed;
     descriptor_ = ::open(path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (descriptor_ < 0)
         throw bodyfit::InputError("cannot open output folder '" + path + "': " + std::strerror(errno));
@@ -60,6 +62,8 @@ OutputFolder::~OutputFolder()
     std::error_code error;
     if (!staging_.empty())
         std::filesystem::remove_all(staging_, error);
+    if (created_ && !published_)
+        std::filesystem::remove(path_, error); // only if empty: a failed run leaves no folder it made
     if (descriptor_ >= 0)
         ::close(descriptor_); // releases the lock
 }
@@ -94,5 +98,6 @@ void OutputFolder::publish(const std::vector<std::string> &file_names)
             move(name);
     if (staged("summary.json"))
         move("summary.json");
+    published_ = true;
 }
 } // namespace bodyfit_cli

@@ -21,7 +21,8 @@ class OutputFolder
     static const std::vector<std::string> &knownFileNames();
 
     /** Creates the folder if missing and locks it; throws bodyfit::InputError naming the folder if
-     *  it cannot be made or another run holds it. */
+     *  it cannot be made or another run holds it. A folder it made is removed again (if empty)
+     *  when the run ends without publishing. */
     explicit OutputFolder(const std::string &path);
     ~OutputFolder();
     OutputFolder(const OutputFolder &) = delete;
@@ -37,5 +38,7 @@ class OutputFolder
     std::string path_;
     std::string staging_;
     int descriptor_ = -1;
+    bool created_ = false;   // by this run: removed again, if empty, unless published
+    bool published_ = false;
 };
 } // namespace bodyfit_cli

@@ -271,6 +271,8 @@ expect_error "empty value" generate "$mesh" --dx 8 --out=
 expect_error "dx = 200 (" generate "$mesh" --dx 200 --steps 1 --out big_dx
 # The output folder is checked (made and locked) before the mesh is read.
 expect_error "output folder" generate "$work/no_such_mesh.stl" --dx 8 --out "$work/a_file"
+expect_error "does not exist" generate "$work/no_such_mesh.stl" --dx 8 --out fresh_folder
+check "a failed run leaves no output folder it made" bash -c "[ ! -e '$work/bad/fresh_folder' ]"
 check "bad input left no particle file" bash -c "! find '$work/bad' -name 'particles.*' | grep -q ."
 
 echo "$((checks - failures)) passed, $failures failed"
