@@ -70,7 +70,7 @@ int relaxCadBody(const CadBodyCase &c, const RunOptions &run, bool check, const 
     QualityCheck quality;
     quality.expectNear("particle count / expected", particles / expected, 1.0, bounds.count_tolerance);
     quality.expectAtMost("particles outside the mesh", double(outside), 0.0);
-    quality.expectAtMost("D_avg / dx", end.surface_distance, bounds.max_surface_distance);
+    quality.expectAtMost("D_avg / dx against the mesh", end.surface_distance_exact, bounds.max_surface_distance);
     quality.expectAtMost("spacing std / mean", end.spacing_relative_std, bounds.max_spacing_deviation);
     quality.expectAtLeast("minimum spacing / dx", end.spacing_min, bounds.min_spacing);
     return quality.report(std::cout);

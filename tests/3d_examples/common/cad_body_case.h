@@ -10,11 +10,11 @@
 
 namespace bodyfit
 {
-/** What --check asserts; by default the sphere case's (the core issue's) bounds. */
+/** What --check asserts; a case sets its own D_avg bound from what the method reaches there. */
 struct QualityBounds
 {
     Real count_tolerance = 0.05;      // particles within this fraction of volume / dx^3
-    Real max_surface_distance = 0.02; // D_avg / dx
+    Real max_surface_distance = 0.02; // D_avg / dx against the mesh itself (D_avg_exact)
     Real max_spacing_deviation = 0.08;
     Real min_spacing = 0.7;           // in dx
 };

@@ -15,9 +15,11 @@ int main(int argc, char *argv[])
     stent.resolution = 128;            // dx = 0.025 mm: about 300 k particles, 4.8 across the wall
     stent.coarse_resolution = 80;      // dx = 0.04 mm: about 72 k, 3 across the wall
     stent.level_set_refinement = 2;
-    // All the core issue's bounds hold at both resolutions: coarse, with 3 dx across wall and
-    // struts, D_avg 0.0082, std/mean 0.057, minimum 0.80; case, 0.0045, 0.043, 0.82. The minimum
-    // is asserted tighter, at 0.75.
+    // Coarse, with 3 dx across wall and struts: D_avg against the mesh 0.0080, std/mean 0.057,
+    // minimum 0.80; case, 0.0046, 0.043, 0.81. D_avg is asserted at 1.5 times that, the minimum
+    // at 0.75.
+    stent.coarse_bounds.max_surface_distance = 0.012;
+    stent.bounds.max_surface_distance = 0.007;
     stent.coarse_bounds.min_spacing = 0.75;
     stent.bounds.min_spacing = 0.75;
     stent.slice = bodyfit::SlicePlane{2, 7.64, 0.5}; // across the axis, through the end band
