@@ -91,9 +91,12 @@ try
     QualityCheck quality;
     quality.expectNear("particle count / expected", particles / expected, 1.0, 0.02);
     quality.expectAtMost("particles outside the sphere", double(outside), 0.0);
-    // D_avg against the mesh after 200 steps: 0.0011 at R/20, 0.0019 at R/40, where the layer is
-    // still settling; asserted with half again as margin, elsewhere at 0.003.
-    const double d_avg_bound = run.resolution == 20 ? 0.0017 : run.resolution == 40 ? 0.0029 : 0.003;
+    // D_avg against the mesh after 200 steps: 0.0011 at R/20, 0.0019 at R/40 and 0.0027 at R/80,
+    // where the layer is still settling; asserted with half again as margin (0.003 elsewhere).
+    const double d_avg_bound = run.resolution == 20   ? 0.0017
+                               : run.resolution == 40 ? 0.0029
+                               : run.resolution == 80 ? 0.0040
+                                                      : 0.003;
     quality.expectAtMost("D_avg / dx against the mesh", end.surface_distance_exact, d_avg_bound);
     quality.expectAtMost("spacing std / mean", end.spacing_relative_std, 0.04);
     quality.expectAtLeast("minimum spacing / dx", end.spacing_min, 0.8);
