@@ -105,7 +105,7 @@ class OwscBodies
             for (int step = 0; step < fitting.relax_steps; ++step)
                 relaxation.exec();
             for (SPHBody *body : particleBodies())
-                writeReloadFile(path(body), body->particles());
+                writeReloadFile(path(body), body->particles(), reloadIdentityOf(*body));
             std::cout << "  body-fitted particles: " << fitting.relax_steps << " relaxation steps, written to " << folder << "\n";
         }
         for (SPHBody *body : particleBodies())
