@@ -15,8 +15,7 @@ int main(int argc, char *argv[])
     heart.resolution = 150;              // dx = 0.67: about 415 k particles
     heart.coarse_resolution = 100;       // dx = 1: about 123 k, 3 across the thinnest (atrial) wall
     heart.level_set_refinement = 1;      // the walls are several dx thick
-    // D_avg against the mesh 0.0075 coarse and 0.0071 at the case resolution, asserted at 1.5 times
-    // that; std/mean 0.040 and 0.039, minimum 0.83 at both, asserted at 0.75.
+    // D_avg against the mesh at 1.5 times what the method reaches at each resolution (README).
     heart.coarse_bounds.max_surface_distance = 0.011;
     heart.bounds.max_surface_distance = 0.011;
     heart.coarse_bounds.min_spacing = 0.75;

@@ -15,10 +15,9 @@ int main(int argc, char *argv[])
     propeller.resolution = 300;              // dx = 0.33: about 300 k particles
     propeller.coarse_resolution = 200;       // dx = 0.5: about 86 k
     propeller.level_set_refinement = 2;
-    // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution). Coarse: D_avg
-    // against the mesh 0.014, std/mean 0.073, minimum 0.82; case 0.010, 0.058, 0.80. D_avg is
-    // asserted at 1.5 times that. The minimum is asserted at 0.75, to catch a return of the pairs
-    // across blade parts 1.4 to 1.7 dx thick that bounding used to jam at 0.67.
+    // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution). D_avg against
+    // the mesh at 1.5 times what the method reaches at each resolution (README); the minimum
+    // spacing at 0.75 catches pairs jammed across thin blade parts by surface bounding.
     propeller.coarse_bounds.max_surface_distance = 0.021;
     propeller.bounds.max_surface_distance = 0.015;
     propeller.coarse_bounds.min_spacing = 0.75;

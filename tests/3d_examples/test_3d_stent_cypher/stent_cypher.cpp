@@ -13,10 +13,9 @@ int main(int argc, char *argv[])
     stent.mesh_file = "stent_cypher.stl";
     stent.characteristic_length = 3.0; // the outer diameter, mm
     stent.resolution = 150;            // dx = 0.02 mm: about 300 k particles, 7 across the wall
-    stent.coarse_resolution = 86;      // dx = 0.035 mm: about 57 k, 4 across the wall
+    stent.coarse_resolution = 86;      // dx = 3/86 = 0.0349 mm: about 57 k, 4 across the wall
     stent.level_set_refinement = 2;
-    // Coarse, with 4 dx across the wall: D_avg against the mesh 0.0072, std/mean 0.051, minimum
-    // 0.82; case, 0.0046, 0.047, 0.82. D_avg is asserted at 1.5 times that, the minimum at 0.75.
+    // D_avg against the mesh at 1.5 times what the method reaches at each resolution (README).
     stent.coarse_bounds.max_surface_distance = 0.011;
     stent.bounds.max_surface_distance = 0.007;
     stent.coarse_bounds.min_spacing = 0.75;

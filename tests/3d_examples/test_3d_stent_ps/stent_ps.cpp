@@ -15,9 +15,7 @@ int main(int argc, char *argv[])
     stent.resolution = 128;            // dx = 0.025 mm: about 300 k particles, 4.8 across the wall
     stent.coarse_resolution = 80;      // dx = 0.04 mm: about 72 k, 3 across the wall
     stent.level_set_refinement = 2;
-    // Coarse, with 3 dx across wall and struts: D_avg against the mesh 0.0080, std/mean 0.057,
-    // minimum 0.80; case, 0.0046, 0.043, 0.81. D_avg is asserted at 1.5 times that, the minimum
-    // at 0.75.
+    // D_avg against the mesh at 1.5 times what the method reaches at each resolution (README).
     stent.coarse_bounds.max_surface_distance = 0.012;
     stent.bounds.max_surface_distance = 0.007;
     stent.coarse_bounds.min_spacing = 0.75;
