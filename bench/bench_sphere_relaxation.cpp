@@ -86,9 +86,10 @@ try
                 two.particles * double(run.steps) / two.relaxation_seconds);
     std::printf("  peak resident memory              %10.1f MB, %.0f bytes per particle\n", peak / 1e6,
                 peak / two.particles);
-    std::printf("  quality after %d steps: D_avg %.4f dx, interior residual %.4f, spacing std/mean %.4f, min %.3f dx\n",
-                run.steps, two.end.surface_distance, two.end.residual_interior, two.end.spacing_relative_std,
-                two.end.spacing_min);
+    std::printf("  quality after %d steps: D_avg %.4f dx against the mesh (%.4f on the level set), interior "
+                "residual %.4f, spacing std/mean %.4f, min %.3f dx\n",
+                run.steps, two.end.surface_distance_exact, two.end.surface_distance, two.end.residual_interior,
+                two.end.spacing_relative_std, two.end.spacing_min);
     std::printf("  (reference, SPHinXsys on this machine at R/20: 2.7e5 particle-steps/s with 2 threads, "
                 "266 MB peak = 7.9 kB per particle)\n");
     return 0;
