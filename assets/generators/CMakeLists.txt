@@ -8,6 +8,9 @@ add_library(bodyfit_asset_geometry STATIC ${BODYFIT_ASSET_GEOMETRY_SOURCES})
 target_include_directories(bodyfit_asset_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/geometry)
 target_link_libraries(bodyfit_asset_geometry PUBLIC bodyfit)
 target_compile_options(bodyfit_asset_geometry PRIVATE -Wall -Wextra)
+# The assets are compared byte for byte with the committed files: no fused multiply-adds, whose
+# use depends on the compiler and -march, in the generators' arithmetic.
+target_compile_options(bodyfit_asset_geometry PUBLIC -ffp-contract=off)
 
 file(GLOB BODYFIT_ASSET_GENERATORS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_*.cpp)
 foreach(source ${BODYFIT_ASSET_GENERATORS})
