@@ -303,8 +303,10 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil
     }
     // Elsewhere phi is smooth, and interpolation's error, h^2/8 times its curvature at the middle
     // of a cell, is a bias: on a convex surface phi is overestimated, and bounding to the
-    // interpolated -dx/2 put the surface layer that much deeper. The second-order term takes it out.
-    else if (all_stored)
+    // interpolated -dx/2 put the surface layer that much deeper. The second-order term takes it out,
+    // in 3-D: on 2-D polygons it gains nothing measurable, and it moves the body-fitted particles of
+    // the 2-D fluid cases whose checks were set on the plain interpolation (see the commit message).
+    else if (Dimensions == 3 && all_stored)
         interpolated_phi -= secondOrderCorrection(stencil);
     if (phi)
         *phi = interpolated_phi;
