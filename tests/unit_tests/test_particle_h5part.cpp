@@ -1,5 +1,6 @@
 #include "base_particles.h"
 #include "bodyfit_error.h"
+#include "test_files.h"
 #include "particle_h5part.h"
 
 #include <gtest/gtest.h>
@@ -23,29 +24,11 @@
 #endif
 
 using namespace bodyfit;
+using namespace bodyfit_test;
 namespace fs = std::filesystem;
 
 namespace
 {
-std::uint64_t bitsOf(Real value)
-{
-    std::uint64_t bits;
-    std::memcpy(&bits, &value, sizeof(bits));
-    return bits;
-}
-
-std::string readWholeFile(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void writeWholeFile(const std::string &path, const std::string &data)
-{
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(data.data(), static_cast<std::streamsize>(data.size()));
-}
-
 std::vector<std::string> folderEntries(const std::string &folder)
 {
     std::vector<std::string> names;
@@ -173,23 +156,15 @@ void writeRawHdf5(const std::string &path, const std::string &group_name,
     H5Fclose(file);
 }
 
-class ParticleH5PartTest : public ::testing::Test
+class ParticleH5PartTest : public FileTest
 {
   protected:
-    void SetUp() override
-    {
-        const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-        folder_ = std::string(BODYFIT_TEST_DATA_DIR) + "/particle_h5part/" + info->name();
-        fs::remove_all(folder_);
-        fs::create_directories(folder_);
-    }
+    ParticleH5PartTest() : FileTest("particle_h5part") {}
     void TearDown() override
     {
         std::error_code error; // a locked folder left writable again, so that it can be removed
         fs::permissions(path("locked"), fs::perms::owner_all, fs::perm_options::add, error);
     }
-    std::string path(const std::string &name) const { return folder_ + "/" + name; }
-
     // Reading `file` throws InputError naming it and containing `word`, prints nothing on stderr
     // (no HDF5 error stack) and leaves the particles as they were.
     void expectReadError(const std::string &file, const std::string &word)
@@ -214,8 +189,6 @@ class ParticleH5PartTest : public ::testing::Test
         EXPECT_EQ(target.particles.size(), 2u);
         EXPECT_EQ(bitsOf(target.particles.positions()[1][0]), before);
     }
-
-    std::string folder_;
 };
 } // namespace
 

@@ -1,6 +1,7 @@
 #include "atomic_file.h"
 #include "base_particles.h"
 #include "bodyfit_error.h"
+#include "test_files.h"
 #include "particle_output.h"
 
 #include <gtest/gtest.h>
@@ -24,6 +25,7 @@
 #endif
 
 using namespace bodyfit;
+using namespace bodyfit_test;
 namespace fs = std::filesystem;
 
 namespace
@@ -31,25 +33,6 @@ namespace
 constexpr std::uint64_t kHeaderBytes = 14 + 4 + 4 + 8;
 constexpr std::uint64_t kBytesPerParticle = (Dimensions + 1) * 8;
 const char *kAxes[] = {"x", "y", "z"};
-
-std::uint64_t bitsOf(Real value)
-{
-    std::uint64_t bits;
-    std::memcpy(&bits, &value, sizeof(bits));
-    return bits;
-}
-
-std::string readWholeFile(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void writeWholeFile(const std::string &path, const std::string &content)
-{
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-}
 
 std::uint64_t readUint64(const std::string &data, std::size_t at)
 {
@@ -84,17 +67,11 @@ void fillRandom(BaseParticles &particles, std::size_t count, unsigned seed)
     }
 }
 
-class ParticleOutputTest : public ::testing::Test
+class ParticleOutputTest : public FileTest
 {
   protected:
-    void SetUp() override
-    {
-        const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-        folder_ = std::string(BODYFIT_TEST_DATA_DIR) + "/particle_output/" + info->name();
-        fs::remove_all(folder_);
-        createDirectories(folder_);
-    }
-    std::string file(const std::string &name) const { return folder_ + "/" + name; }
+    ParticleOutputTest() : FileTest("particle_output") {}
+    std::string file(const std::string &name) const { return path(name); }
 
     // Writes a valid reload file and hands back its bytes for tests to corrupt.
     std::string validReloadBytes(std::size_t count)
@@ -119,8 +96,6 @@ class ParticleOutputTest : public ::testing::Test
         ADD_FAILURE() << "reading '" << path << "' did not throw InputError";
         return "";
     }
-
-    std::string folder_;
 };
 } // namespace
 

@@ -1,5 +1,6 @@
 #include "base_particles.h"
 #include "bodyfit_error.h"
+#include "test_files.h"
 #include "particle_ply.h"
 
 #include <gtest/gtest.h>
@@ -19,16 +20,11 @@
 #endif
 
 using namespace bodyfit;
+using namespace bodyfit_test;
 namespace fs = std::filesystem;
 
 namespace
 {
-std::string readWholeFile(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 Real realAt(const std::string &data, std::size_t at)
 {
     std::uint64_t bits = 0;
@@ -39,25 +35,10 @@ Real realAt(const std::string &data, std::size_t at)
     return value;
 }
 
-std::uint64_t bitsOf(Real value)
-{
-    std::uint64_t bits;
-    std::memcpy(&bits, &value, sizeof(bits));
-    return bits;
-}
-
-class ParticlePlyTest : public ::testing::Test
+class ParticlePlyTest : public FileTest
 {
   protected:
-    void SetUp() override
-    {
-        const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-        folder_ = std::string(BODYFIT_TEST_DATA_DIR) + "/particle_ply/" + info->name();
-        fs::remove_all(folder_);
-        fs::create_directories(folder_);
-    }
-    std::string path(const std::string &name) const { return folder_ + "/" + name; }
-    std::string folder_;
+    ParticlePlyTest() : FileTest("particle_ply") {}
 };
 
 const std::string kHeaderStart = "ply\nformat binary_little_endian 1.0\n";
