@@ -64,6 +64,7 @@ int relaxCadBody(const CadBodyCase &c, const RunOptions &run, bool check, const 
                      {"particle-steps per second", particles * end.step / relaxation_seconds},
                      {"particles outside the mesh", double(outside)}},
                     start, end);
+    printFilesWritten(std::cout);
     if (!check)
         return 0;
 

@@ -84,6 +84,7 @@ try
                      {"particle-steps per second", particles * end.step / relaxation_seconds},
                      {"particles outside the sphere", double(outside)}},
                     start, end);
+    printFilesWritten(std::cout);
     if (!check)
         return 0;
 
