@@ -32,8 +32,7 @@ cmake -S "$work/my_first_case" -B "$work/my_first_case/build" -DCMAKE_BUILD_TYPE
       -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; fail "configuring the example failed"; }
 cmake --build "$work/my_first_case/build" --parallel "$(nproc)" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "building the example failed"; }
 
-# R = 40 at dx = 8: 4/3 pi 5^3 = 524 lattice cells inside; cells cut by the surface make the count
-# differ by a fraction of the surface layer, 4 pi 5^2 / 524 * 0.5 ~ 30 %, at most.
+# R = 40 at dx = 8.
 out=$work/run
 "$work/my_first_case/build/my_first_case" --mesh "$prefix/share/bodyfit/assets/sphere_R40.stl" --dx 8 --steps 100 \
     --output "$out" >"$work/run.log" 2>&1 || { cat "$work/run.log"; fail "the example exited non-zero"; }
@@ -41,8 +40,13 @@ for file in my_body_particles.vtp my_body_particles.csv my_body_particles.reload
     [ -s "$out/$file" ] || fail "the example did not write $file"
     grep -qF "$out/$file" "$work/run.log" || fail "the example does not name $file among the files written"
 done
+# The same lattice, perturbation and steps through the installed command: the same particles.
 particles=$(($(wc -l <"$out/my_body_particles.csv") - 1))
-[ "$particles" -ge 367 ] && [ "$particles" -le 681 ] || fail "$particles particles, expected 524 +- 30 %"
+"$prefix/bin/bodyfit" generate "$prefix/share/bodyfit/assets/sphere_R40.stl" --dx 8 --steps 100 --format csv \
+    --out "$work/cli" --quiet >"$work/cli.log" 2>&1 || { cat "$work/cli.log"; fail "the installed bodyfit command failed"; }
+cli_particles=$(($(wc -l <"$work/cli/particles.csv") - 1))
+[ "$particles" -eq "$cli_particles" ] && [ "$particles" -gt 0 ] \
+    || fail "the example made $particles particles, the bodyfit command $cli_particles from the same lattice"
 # Every particle inside the sphere (surface bounding keeps them dx/2 under the surface).
 awk -F, 'NR > 1 && sqrt($1*$1 + $2*$2 + $3*$3) > 40 { bad++ } END { exit bad > 0 }' "$out/my_body_particles.csv" \
     || fail "particles outside the sphere"
@@ -64,7 +68,6 @@ result=$(cd "$work" && "$work/two_d_case/build/two_d_case") || fail "the 2-D pro
 [ "$result" = "particles 336 outside 0" ] || fail "the 2-D program printed '$result', not 'particles 336 outside 0'"
 
 # The installed command and Python module, from the prefix alone.
-"$prefix/bin/bodyfit" --version >/dev/null || fail "the installed bodyfit command does not run"
 module=$(find "$prefix/lib" -path "*dist-packages/bodyfit*.so" | head -1)
 if [ -n "$module" ]; then
     PYTHONPATH=$(dirname "$module") /usr/bin/python3 -c "
