@@ -5,9 +5,7 @@
 #include "surface_mesh_file.h"
 #include "thin_feature_detection.h"
 
-#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include <cmath>
 #include <cstdio>
@@ -22,6 +20,21 @@ using namespace bodyfit;
 
 namespace
 {
+/** Passes the library loop's steps on to the command's observer. */
+class ObserverBridge : public RelaxationObserver
+{
+  public:
+    explicit ObserverBridge(GenerationObserver &observer) : observer_(observer) {}
+    void stepDone(int step, Real interior_residual, const DiagnosticsHistory &history, bool measured) override
+    {
+        const RelaxationDiagnostics &last = history.rows().back();
+        observer_.step(step, last.surface_distance, measured ? last.residual_interior : interior_residual, measured);
+    }
+
+  private:
+    GenerationObserver &observer_;
+};
+
 MeshFacts describeMesh(const TriangleMeshShape &shape, const std::string &path)
 {
     MeshFacts facts;
@@ -245,50 +258,16 @@ GeneratedBody generateBody(const GenerateOptions &given, GenerationObserver &obs
     // 4.-6. Relaxation, measured at the start, every ~10 % of the steps and at the end.
     InnerRelation inner(body);
     RelaxationStep relaxation(inner);
-    DiagnosticsHistory &history = run.history;
-    history.add(measureRelaxation(inner, 0, 0.0));
-    const int limit = options.stepLimit();
-    const int every = Progress::milestoneInterval(limit);
-    double d_avg = history.rows().back().surface_distance;
-    // The interior residual decides convergence; a body whose parts are all thinner than about
-    // 4 dx (a stent's struts) has no interior particle, and a residual of nothing is no measure.
-    if (options.tolerance > 0.0 && history.rows().back().interior_particles == 0)
-        throw InputError("--tolerance needs interior particles (deeper than 2h = " +
-                         formatG(2.0 * body.kernel().smoothingLength() / dx, 3) + " dx) to measure the interior residual, and body '" +
-                         body.name() + "' has none at dx = " + formatG(dx) +
-                         " (its parts are thinner than about 4 dx): give --steps N instead, or a smaller --dx");
-    // Converged: the interior residual below the tolerance and no particle outside, by the level
-    // set at the step's own positions (cheap, from the step's sweep), then by a measurement.
-    const ParticleVariable<Real> &step_phi = body.particles().getVariable<Real>("Phi");
-    const auto noneOutsideAtLastSweep = [&step_phi] {
-        return tbb::parallel_reduce(
-                   tbb::blocked_range<std::size_t>(0, step_phi.size(), 4096), std::size_t(0),
-                   [&](const tbb::blocked_range<std::size_t> &range, std::size_t count) {
-                       for (std::size_t i = range.begin(); i != range.end(); ++i)
-                           count += step_phi[i] > 0.0;
-                       return count;
-                   },
-                   [](std::size_t a, std::size_t b) { return a + b; }) == 0;
-    };
+    RelaxationSchedule schedule;
+    schedule.steps = options.stepLimit();
+    schedule.tolerance = options.tolerance;
+    schedule.measure_every = Progress::milestoneInterval(schedule.steps);
     observer.relaxationStarting();
-    run.converged = options.tolerance > 0.0 && history.rows().back().residual_interior < options.tolerance &&
-                    history.rows().back().particles_outside == 0;
-    for (int step = 1; step <= limit && !run.converged; ++step)
-    {
-        relaxation.exec();
-        double residual = relaxation.interiorResidual();
-        run.steps_run = step;
-        const bool candidate = options.tolerance > 0.0 && residual < options.tolerance && noneOutsideAtLastSweep();
-        const bool milestone = step % every == 0 || step == limit || candidate;
-        if (milestone)
-        {
-            history.add(measureRelaxation(inner, step, relaxation.lastTimeStep()));
-            d_avg = history.rows().back().surface_distance;
-            residual = history.rows().back().residual_interior;
-        }
-        run.converged = candidate && residual < options.tolerance && history.rows().back().particles_outside == 0;
-        observer.step(step, d_avg, residual, milestone);
-    }
+    ObserverBridge bridge(observer);
+    RelaxationResult relaxed = relaxToEquilibrium(relaxation, inner, schedule, bridge);
+    run.history = std::move(relaxed.history);
+    run.steps_run = relaxed.steps_run;
+    run.converged = relaxed.converged;
     run.relaxation_seconds = timer.lap();
     observer.relaxationFinished();
 
@@ -310,7 +289,7 @@ GeneratedBody generateBody(const GenerateOptions &given, GenerationObserver &obs
         }
         else
             observer.note(run.converged ? "converged after " + std::to_string(run.steps_run) + " steps"
-                                        : "tolerance not reached in " + std::to_string(limit) + " steps");
+                                        : "tolerance not reached in " + std::to_string(schedule.steps) + " steps");
     }
     return run;
 }

@@ -1,42 +1,101 @@
 #include "relaxation_loop.h"
 #include "bodyfit_error.h"
 
-#include <algorithm>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <sstream>
 
 namespace bodyfit
 {
+namespace
+{
+bool noneOutside(const ParticleVariable<Real> &phi)
+{
+    const std::size_t outside = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, phi.size(), 4096), std::size_t(0),
+        [&](const tbb::blocked_range<std::size_t> &range, std::size_t count) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i)
+                count += phi[i] > 0.0;
+            return count;
+        },
+        [](std::size_t a, std::size_t b) { return a + b; });
+    return outside == 0;
+}
+
+void requireInteriorForTolerance(const SPHBody &body, const RelaxationDiagnostics &start, Real tolerance)
+{
+    if (tolerance <= 0.0 || start.interior_particles > 0)
+        return;
+    const Real dx = body.dx();
+    std::ostringstream message;
+    message << "--tolerance needs interior particles (deeper than 2h = " << 2.0 * body.kernel().smoothingLength() / dx
+            << " dx) to measure the interior residual, and body '" << body.name() << "' has none at dx = " << dx
+            << " (its parts are thinner than about 4 dx): give --steps N instead, or a smaller dx";
+    throw InputError(message.str());
+}
+
+bool measuredConverged(const RelaxationDiagnostics &row, Real tolerance)
+{
+    return tolerance > 0.0 && row.residual_interior < tolerance && row.particles_outside == 0;
+}
+} // namespace
+
+void RelaxationTablePrinter::started(const DiagnosticsHistory &history)
+{
+    out_ << RelaxationDiagnostics::tableHeader() << "\n" << history.rows().back().tableRow() << std::endl;
+}
+
+void RelaxationTablePrinter::stepDone(int, Real, const DiagnosticsHistory &history, bool measured)
+{
+    if (measured)
+        out_ << history.rows().back().tableRow() << std::endl;
+}
+
+void RelaxationTablePrinter::finished(bool converged, int steps_run)
+{
+    if (converged)
+        out_ << "converged: interior residual below " << tolerance_ << " after " << steps_run << " steps\n";
+}
+
+RelaxationResult relaxToEquilibrium(RelaxationStep &relaxation, InnerRelation &inner,
+                                    const RelaxationSchedule &schedule, RelaxationObserver &observer)
+{
+    if (schedule.steps < 0 || schedule.measure_every < 1 || !(schedule.tolerance >= 0.0))
+        throw InputError("relaxation schedule: steps must be >= 0, measure_every >= 1 and the tolerance >= 0");
+    RelaxationResult result;
+    DiagnosticsHistory &history = result.history;
+    history.add(measureRelaxation(inner, 0, 0.0));
+    requireInteriorForTolerance(inner.body(), history.rows().back(), schedule.tolerance);
+    observer.started(history);
+    result.converged = measuredConverged(history.rows().back(), schedule.tolerance);
+    const ParticleVariable<Real> &phi = inner.body().particles().getVariable<Real>("Phi");
+    for (int step = 1; step <= schedule.steps && !result.converged; ++step)
+    {
+        relaxation.exec();
+        result.steps_run = step;
+        const Real residual = relaxation.interiorResidual();
+        // A candidate by the step's own sweep (cheap); a measurement confirms it.
+        const bool candidate = schedule.tolerance > 0.0 && residual < schedule.tolerance && noneOutside(phi);
+        const bool measured = step % schedule.measure_every == 0 || step == schedule.steps || candidate;
+        if (measured)
+            history.add(measureRelaxation(inner, step, relaxation.lastTimeStep()));
+        result.converged = candidate && measuredConverged(history.rows().back(), schedule.tolerance);
+        observer.stepDone(step, residual, history, measured);
+    }
+    return result;
+}
+
 DiagnosticsHistory relaxToEquilibrium(RelaxationStep &relaxation, InnerRelation &inner, const RunOptions &options,
                                       std::ostream &out)
 {
-    DiagnosticsHistory history;
-    history.add(measureRelaxation(inner, 0, 0.0));
-    out << RelaxationDiagnostics::tableHeader() << "\n" << history.rows().back().tableRow() << std::endl;
-    SPHBody &body = inner.body();
-    // A body whose parts are all thinner than about 4 dx has no interior particle: its interior
-    // residual is that of nothing, and would say "converged" at once.
-    if (options.tolerance > 0.0 && history.rows().back().interior_particles == 0)
-        throw InputError("--tolerance needs interior particles (deeper than 2h) to measure the interior residual, and "
-                         "body '" + body.name() + "' has none at this resolution: give --steps N instead");
-    const ParticleVariable<Real> &phi = body.particles().getVariable<Real>("Phi");
-    for (int step = 1; step <= options.steps; ++step)
-    {
-        relaxation.exec();
-        // Converged: the interior residual below the tolerance and no particle outside, by the
-        // step's own level-set values and then by the measurement.
-        const bool candidate = options.tolerance > 0.0 && relaxation.interiorResidual() < options.tolerance &&
-                               std::none_of(phi.begin(), phi.end(), [](Real p) { return p > 0.0; });
-        if (step % options.print_every == 0 || step == options.steps || candidate)
-        {
-            history.add(measureRelaxation(inner, step, relaxation.lastTimeStep()));
-            out << history.rows().back().tableRow() << std::endl;
-        }
-        const bool converged = candidate && history.rows().back().particles_outside == 0;
-        if (converged)
-        {
-            out << "converged: interior residual below " << options.tolerance << " after " << step << " steps\n";
-            break;
-        }
-    }
-    return history;
+    RelaxationSchedule schedule;
+    schedule.steps = options.steps;
+    schedule.tolerance = options.tolerance;
+    schedule.measure_every = options.print_every;
+    RelaxationTablePrinter printer(out, options.tolerance);
+    RelaxationResult result = relaxToEquilibrium(relaxation, inner, schedule, printer);
+    printer.finished(result.converged, result.steps_run);
+    return std::move(result.history);
 }
 } // namespace bodyfit
