@@ -345,6 +345,9 @@ const char *const kExitStatusText = "Exit status:\n"
                                     "     an unreadable or corrupt mesh, an output folder that cannot be made, or a\n"
                                     "     run that would not fit in memory; the message names the problem\n"
                                     "  3  internal error (a bug: please report it with the command line)\n"
+                                    "  4  finished and wrote its files, but the result is degraded: the mesh stays\n"
+                                    "     open where its holes are too large to close (summary.json: degraded_because,\n"
+                                    "     mesh.open_holes)\n"
                                     "  130, 143  interrupted by SIGINT or SIGTERM; no partial output file is left\n";
 }
 

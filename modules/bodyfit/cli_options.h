@@ -18,6 +18,7 @@ enum ExitStatus : int
     exit_success = 0,
     exit_bad_input = 2, // bad usage, impossible values, unreadable mesh, not enough memory
     exit_internal_error = 3,
+    exit_degraded = 4, // finished and wrote its files, but the result is degraded (summary.json says where)
 };
 
 /** Relaxation steps at most when --tolerance is given instead of --steps. */

@@ -137,6 +137,8 @@ struct RunRecord
     int steps_run = 0;
     bool converged = false;
     std::size_t outside_mesh = 0;
+    const MeshRepairReport *repair = nullptr;
+    std::vector<std::string> degraded; // why the particles may not fill the body as asked, if they may not
     int threads = 0;
     double read_seconds = 0, level_set_seconds = 0, generation_seconds = 0, relaxation_seconds = 0,
            output_seconds = 0, total_seconds = 0;
@@ -161,6 +163,21 @@ void writeSummaryJson(const std::string &path, const RunRecord &run)
     jsonVector(json, "upper", run.mesh.box.upper);
     json.endObject();
     json.member("enclosed_volume", run.mesh.enclosed_volume);
+    json.member("closed", run.repair->isClosed());
+    json.member("open_edges", std::uint64_t(run.repair->open_edges));
+    json.member("closed_holes", std::uint64_t(run.repair->closed_holes));
+    json.key("open_holes").beginArray(); // the loops of open edges left, largest first
+    for (const BoundaryLoop &hole : run.repair->open_holes)
+    {
+        json.beginObject();
+        jsonVector(json, "centre", hole.centre);
+        jsonVector(json, "lower", hole.lower);
+        jsonVector(json, "upper", hole.upper);
+        json.member("edges", std::uint64_t(hole.vertices.size()));
+        json.member("perimeter", hole.perimeter);
+        json.endObject();
+    }
+    json.endArray();
     json.key("warnings").beginArray();
     for (const auto &warning : run.mesh.warnings)
         json.value(warning);
@@ -204,6 +221,11 @@ void writeSummaryJson(const std::string &path, const RunRecord &run)
     json.member("steps_run", run.steps_run);
     json.member("converged", run.converged);
     json.member("particles_outside_mesh", std::uint64_t(run.outside_mesh));
+    json.member("degraded", !run.degraded.empty());
+    json.key("degraded_because").beginArray();
+    for (const auto &reason : run.degraded)
+        json.value(reason);
+    json.endArray();
     json.member("threads_used", run.threads);
 
     json.key("timings_s").beginObject();
@@ -275,6 +297,8 @@ void printSummary(std::ostream &out, const RunRecord &run, const std::string &fo
                      {"estimated peak memory [MB]", run.estimate.peakBytes() / 1.0e6},
                      {"peak resident memory [MB]", peakResidentMemoryBytes() / 1.0e6}},
                     run.history->rows().front(), run.history->rows().back());
+    for (const auto &reason : run.degraded)
+        line(out, "RESULT DEGRADED", reason);
     out << "\n  files in " << folder << ":";
     for (const auto &[what, name] : run.files)
         out << " " << name;
@@ -320,7 +344,7 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
         printDryRun(out, plan.options, plan.mesh_facts, plan.estimate, plan.read_seconds);
         out.flush();
         requirePlannedMemory(plan);
-        requireMemoryForParticles(plan.mesh_facts.box, plan.options.dx, plan.body_name);
+        requireMemoryForParticles(plan.mesh->partBoxes(), plan.options.dx, plan.body_name);
         line(out, "fits in memory", "yes");
         return exit_success;
     }
@@ -338,6 +362,16 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
     run.steps_run = generated.steps_run;
     run.converged = generated.converged;
     run.outside_mesh = generated.outside_mesh;
+    run.repair = &generated.plan.mesh->repairReport();
+    // An open surface has no exact inside: near its holes the particles follow the generalized
+    // winding number's guess, and the user must know (summary, printed summary, exit status).
+    if (!run.repair->isClosed())
+        run.degraded.push_back("the mesh is not closed (" +
+                               (run.repair->open_edges > 0 ? run.repair->openSurfaceDescription()
+                                                           : std::to_string(run.repair->non_manifold_edges) +
+                                                                 " edges shared by more than two triangles") +
+                               "): particles near there may lie outside the intended body (" +
+                               std::to_string(run.outside_mesh) + " outside the mesh)");
     run.threads = generated.threads;
     run.read_seconds = generated.plan.read_seconds;
     run.level_set_seconds = generated.level_set_seconds;
@@ -387,6 +421,6 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
         folder.publish(names);
     }
     printSummary(out, run, options.output);
-    return exit_success;
+    return run.degraded.empty() ? exit_success : exit_degraded;
 }
 } // namespace bodyfit_cli

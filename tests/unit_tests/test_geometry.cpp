@@ -7,6 +7,7 @@
 #include "bodyfit_error.h"
 #include "triangle_tree.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <fstream>
 #include <random>
@@ -351,4 +352,67 @@ TEST(LevelSet, FindsTheOppositeWallOfAThinPart)
     EXPECT_EQ(plate.levelSet().distanceToOppositeSurface(Vecd(0.3, 0.1, 0.3), up, 0.5), 0.5);
     LevelSetShape thick(TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(3.0, 3.0, 3.0), 2), dx);
     EXPECT_EQ(thick.levelSet().distanceToOppositeSurface(Vecd(0.3, 0.1, 2.8), up, 1.0), 1.0);
+}
+
+namespace
+{
+/** A cube of half size 1 turned about two axes, so that its edges and corners cross the cells. */
+std::shared_ptr<TriangleMeshShape> turnedCube()
+{
+    SurfaceMesh mesh = TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(1.0, 1.0, 1.0), 1)->surface();
+    const Eigen::Matrix3d turn =
+        (Eigen::AngleAxisd(0.5, Vec3d::UnitZ()) * Eigen::AngleAxisd(0.3, Vec3d::UnitX())).toRotationMatrix();
+    for (Vec3d &v : mesh.vertices)
+        v = turn * v;
+    return std::make_shared<TriangleMeshShape>("turned cube", mesh);
+}
+
+/** The largest |phi - exact| at points within [-0.75 dx, 0.5 dx] of the surface. */
+Real worstErrorInTheSurfaceLayer(const LevelSetShape &level_set, const Shape &exact, Real dx)
+{
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<Real> coordinate(-1.8, 1.8);
+    Real worst = 0.0;
+    for (int n = 0, found = 0; found < 20000 && n < 2000000; ++n)
+    {
+        const Vecd p(coordinate(random), coordinate(random), coordinate(random));
+        const Real d = exact.signedDistance(p);
+        if (d < -0.75 * dx || d > 0.5 * dx)
+            continue;
+        ++found;
+        worst = std::max(worst, std::abs(level_set.signedDistance(p) - d));
+    }
+    return worst;
+}
+} // namespace
+
+TEST(LevelSet, IsExactAtSharpEdgesAndCornersWhereBoundingLooks)
+{
+    // Across a sharp edge phi has a kink that no quadratic model follows: interpolated there it
+    // errs by a good part of a cell. Where the model fails the exact distance takes over; where
+    // it fades (h |phi_dd| from 1/8 to 1/4) interpolation's error h^2 |phi_dd| / 8 is at most h/32
+    // along each bent axis, h/16 where two bend (beside a corner), and the blend takes part off.
+    const Real dx = 0.1;
+    const auto cube = turnedCube();
+    const LevelSetShape interpolated(cube, dx, 1, 4.0, 0.0);
+    const LevelSetShape sharp(cube, dx);
+    EXPECT_GT(worstErrorInTheSurfaceLayer(interpolated, *cube, dx), 0.1 * dx); // what is fixed
+    EXPECT_LT(worstErrorInTheSurfaceLayer(sharp, *cube, dx), dx / 16.0);
+}
+
+TEST(LevelSet, ExactDistancesNearSharpFeaturesLeaveASmoothSphereAlone)
+{
+    // A sphere at R/20 bends phi by h/R = 1/20 per cell, well within the quadratic model: the
+    // level set answers as it did without exact distances, bit for bit.
+    const Real radius = 10.0, dx = 0.5;
+    const auto sphere = icosphere(radius, 5);
+    const LevelSetShape plain(sphere, dx, 1, 4.0, 0.0), with_exact(sphere, dx);
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<Real> unit(-1.0, 1.0);
+    for (int n = 0; n < 5000; ++n)
+    {
+        const Vecd direction = Vecd(unit(random), unit(random), unit(random)).normalized();
+        const Vecd p = (radius + 2.0 * dx * unit(random)) * direction;
+        ASSERT_EQ(with_exact.signedDistance(p), plain.signedDistance(p)) << p.transpose();
+    }
 }

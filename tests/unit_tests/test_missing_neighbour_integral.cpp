@@ -66,7 +66,8 @@ WallTerms wallTerms(const Vecd &half_size, const Vecd &x, Real dx, int refinemen
     const MissingNeighbourIntegral integral(shape.levelSet(), kernel, dx);
     Real phi;
     Vecd normal;
-    shape.levelSet().probe(x, phi, normal);
+    LevelSet::Stencil stencil; // phi as the relaxation's wall term takes it: interpolated, with the stencil
+    shape.levelSet().probe(x, phi, normal, &stencil);
     WallTerms terms;
     terms.flat = kernelIntegralOverPlane(kernel, phi) * normal;
     terms.corrected = integral.at(x);

@@ -1,10 +1,12 @@
 #include "surface_mesh_repair.h"
+#include "vertex_welding.h"
 #include "vertical_ray_containment.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
 #include <queue>
+#include <sstream>
 
 namespace bodyfit
 {
@@ -69,17 +71,57 @@ std::vector<std::string> MeshRepairReport::warnings() const
         if (count > 0)
             lines.push_back(std::to_string(count) + " " + what);
     };
+    add(welded_vertices, "vertices welded to a vertex within rounding of them (1e-9 of the mesh's size)");
+    if (closed_holes > 0)
+        lines.push_back(std::to_string(closed_holes) + " small holes closed (" + std::to_string(closed_hole_edges) +
+                        " open edges patched)");
     add(degenerate_triangles, "degenerate triangles removed");
     add(duplicate_triangles, "duplicate triangles removed");
     add(reoriented_triangles, "triangles turned over (against their neighbours, or a shell inside out)");
-    add(open_edges, "open edges (holes or gaps): inside/outside decided by the generalized winding number");
+    if (open_edges > 0)
+        lines.push_back(openSurfaceDescription() +
+                        ": inside/outside decided by the generalized winding number, the result is degraded there");
     add(non_manifold_edges, "edges shared by more than two triangles");
     return lines;
 }
 
-std::vector<MeshSolid> repairSurfaceMesh(const SurfaceMesh &input, MeshRepairReport &report)
+std::string MeshRepairReport::openSurfaceDescription() const
+{
+    if (open_edges == 0)
+        return std::string();
+    std::ostringstream text;
+    text.precision(4);
+    text << open_edges << " open edges (holes or gaps)";
+    if (!open_holes.empty())
+    {
+        text << ", holes around";
+        const std::size_t shown = std::min<std::size_t>(open_holes.size(), 4);
+        for (std::size_t h = 0; h < shown; ++h)
+        {
+            const Vec3d &c = open_holes[h].centre;
+            text << (h ? "; " : " ") << "(" << c.x() << ", " << c.y() << ", " << c.z() << ") of "
+                 << open_holes[h].vertices.size() << " edges";
+        }
+        if (open_holes.size() > shown)
+            text << " and " << open_holes.size() - shown << " more";
+    }
+    return text.str();
+}
+
+std::vector<MeshSolid> repairSurfaceMesh(const SurfaceMesh &given, MeshRepairReport &report)
 {
     report = MeshRepairReport();
+    SurfaceMesh input = given;
+    report.welded_vertices = weldNearbyVertices(input);
+    {
+        const HoleClosing closing = closeSmallHoles(input);
+        report.closed_holes = closing.holes_closed;
+        report.closed_hole_edges = closing.edges_closed;
+        report.open_holes = closing.holes_left;
+        // Largest first: the user looks there.
+        std::sort(report.open_holes.begin(), report.open_holes.end(),
+                  [](const BoundaryLoop &a, const BoundaryLoop &b) { return a.perimeter > b.perimeter; });
+    }
     report.degenerate_triangles = input.dropped_degenerate_triangles;
     SurfaceMesh mesh;
     mesh.vertices = input.vertices;

@@ -155,7 +155,10 @@ void appendVisiblePart(const std::array<Vec3d, 3> &t, const std::vector<const So
 
 TriangleMeshShape::TriangleMeshShape(const std::string &name, const SurfaceMesh &mesh) : Shape(name)
 {
-    for (auto &solid : mergeSeparateSolids(repairSurfaceMesh(validated(name, mesh), report_)))
+    std::vector<MeshSolid> repaired = repairSurfaceMesh(validated(name, mesh), report_);
+    for (const MeshSolid &solid : repaired)
+        part_boxes_.push_back(boxOf(solid.mesh));
+    for (auto &solid : mergeSeparateSolids(std::move(repaired)))
         solids_.push_back(std::make_unique<Solid>(std::move(solid)));
     for (const auto &solid : solids_)
         box_.add(solid->box);

@@ -42,6 +42,8 @@ class TriangleMeshShape : public Shape
     Real signedDistanceWithin(const Vecd &point, Real max_distance) const override;
     Real signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const override;
     BoundingBox boundingBox() const override { return box_; }
+    /** The boxes of the solids. */
+    std::vector<BoundingBox> partBoxes() const override { return part_boxes_; }
 
     /** The triangles on the surface of the union of the solids, and their tree. */
     const SurfaceMesh &surface() const { return surface_; }
@@ -60,5 +62,6 @@ class TriangleMeshShape : public Shape
     std::unique_ptr<TriangleTree> distance_tree_;
     MeshRepairReport report_;
     BoundingBox box_;
+    std::vector<BoundingBox> part_boxes_;
 };
 } // namespace bodyfit

@@ -39,9 +39,17 @@ double latticeCellsInBox(const BoundingBox &box, Real dx)
     return count;
 }
 
-void requireMemoryForParticles(const BoundingBox &box, Real dx, const std::string &body_name)
+double latticeCellsInBoxes(const std::vector<BoundingBox> &boxes, Real dx)
 {
-    const double particles = latticeCellsInBox(box, dx);
+    double count = 0.0;
+    for (const BoundingBox &box : boxes)
+        count += latticeCellsInBox(box, dx);
+    return count;
+}
+
+void requireMemoryForParticles(const std::vector<BoundingBox> &boxes, Real dx, const std::string &body_name)
+{
+    const double particles = latticeCellsInBoxes(boxes, dx);
     std::ostringstream what;
     what.precision(3);
     what << "the particles of '" << body_name << "' at dx = " << dx << " (up to " << particles << ")";

@@ -6,6 +6,7 @@
 #include "bounding_box.h"
 
 #include <string>
+#include <vector>
 
 namespace bodyfit
 {
@@ -15,8 +16,16 @@ constexpr double estimated_bytes_per_particle = 256;
 /** Lattice cells of spacing dx in a box: an upper bound on the particles that fill it. */
 double latticeCellsInBox(const BoundingBox &box, Real dx);
 
-/** Throws InputError when the particles of a body with this box at spacing dx would not fit. */
-void requireMemoryForParticles(const BoundingBox &box, Real dx, const std::string &body_name);
+/** Lattice cells of spacing dx in boxes (the parts of a body), counted once per box. */
+double latticeCellsInBoxes(const std::vector<BoundingBox> &boxes, Real dx);
+
+/** Throws InputError when the particles of a body within these boxes (its parts' boxes: the
+ *  space between parts far apart holds none) at spacing dx would not fit. */
+void requireMemoryForParticles(const std::vector<BoundingBox> &boxes, Real dx, const std::string &body_name);
+inline void requireMemoryForParticles(const BoundingBox &box, Real dx, const std::string &body_name)
+{
+    requireMemoryForParticles(std::vector<BoundingBox>{box}, dx, body_name);
+}
 
 /** Physical memory available to this process now, in bytes. */
 double availableMemoryBytes();

@@ -77,4 +77,14 @@ BoundingBox CompositeShape::boundingBox() const
         box.add(shape->boundingBox());
     return box;
 }
+std::vector<BoundingBox> CompositeShape::partBoxes() const
+{
+    std::vector<BoundingBox> boxes;
+    for (const auto &shape : added_)
+    {
+        const std::vector<BoundingBox> parts = shape->partBoxes();
+        boxes.insert(boxes.end(), parts.begin(), parts.end());
+    }
+    return boxes;
+}
 } // namespace bodyfit

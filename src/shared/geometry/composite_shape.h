@@ -23,6 +23,8 @@ class CompositeShape : public Shape
     Real signedDistanceAndNormalWithin(const Vecd &point, Real max_distance, Vecd &normal) const override;
     /** The box of the added shapes: subtraction can only shrink the region. */
     BoundingBox boundingBox() const override;
+    /** The part boxes of the added shapes. */
+    std::vector<BoundingBox> partBoxes() const override;
 
   private:
     std::vector<std::shared_ptr<const Shape>> added_;

@@ -6,6 +6,8 @@
 #include <tbb/parallel_for.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 
 namespace bodyfit
@@ -16,6 +18,14 @@ namespace
 constexpr Real opposing_normals = -0.17;
 /** Normals more than 60 degrees apart: also the two faces of an edge, seen from inside it. */
 constexpr Real edge_normals = 0.5;
+
+/** "%.6g": a spacing in a few characters, not std::to_string's fixed six decimals. */
+std::string shortLength(Real value)
+{
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.6g", value);
+    return text;
+}
 
 Arrayi unitOffset(int axis)
 {
@@ -43,8 +53,12 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width, bool edges
     const Vecd extent = box.size().array() + 2.0 * margin;
     const Vecd blocks_real = extent / block_length;
     const double total_blocks_estimate = (blocks_real.array() + 2.0).prod();
+    // The block index covers the whole bounding box, the space between parts far apart too: that
+    // is what this needs (a sparse index of the band blocks would not).
     requireMemory(total_blocks_estimate * (sizeof(int) + 1.0),
-                  "the level set of '" + shape.name() + "' at spacing " + std::to_string(spacing));
+                  "the level set of '" + shape.name() + "' at spacing " + shortLength(spacing) +
+                      " (its block index: a flag per block of " + std::to_string(block_size) +
+                      "^d nodes over the whole bounding box, the space between separate parts included)");
     for (int d = 0; d < Dimensions; ++d)
         number_of_blocks_[d] = static_cast<int>(std::ceil(blocks_real[d])) + 1;
 
@@ -306,15 +320,34 @@ void LevelSet::interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil
     // interpolated -dx/2 put the surface layer that much deeper. The second-order term takes it out,
     // in 3-D: on 2-D polygons it gains nothing measurable, and it moves the body-fitted particles of
     // the 2-D fluid cases whose checks were set on the plain interpolation (see the commit message).
+    // Where phi bends too fast for the quadratic model (sharp edges and corners, curvature radii
+    // under a few cells), interpolation errs by a good part of a cell, and the exact shape's
+    // distance takes over as the model fades, within the reach that bounding works in. Not for a
+    // caller that interpolates per-node fields with the stencil: those were made from the nodes'
+    // phi and agree with its interpolation.
     else if (Dimensions == 3 && all_stored)
-        interpolated_phi -= secondOrderCorrection(stencil);
+    {
+        Real model_fails;
+        interpolated_phi -= secondOrderCorrection(stencil, model_fails);
+        if (model_fails > 0.0 && exact_shape_ && !used && interpolated_phi > -exact_reach_)
+        {
+            const Real exact = exact_shape_->signedDistanceWithin(point, band_width_);
+            interpolated_phi += model_fails * (exact - interpolated_phi);
+        }
+    }
     if (phi)
         *phi = interpolated_phi;
     if (gradient)
         *gradient = interpolated_gradient;
 }
 
-Real LevelSet::secondOrderCorrection(const Stencil &stencil) const
+void LevelSet::useExactDistanceWhereSharp(const Shape &exact_shape, Real reach)
+{
+    exact_shape_ = &exact_shape;
+    exact_reach_ = reach;
+}
+
+Real LevelSet::secondOrderCorrection(const Stencil &stencil, Real &model_fails) const
 {
     // Multilinear interpolation of f errs by sum_d w_d (1 - w_d) h^2 f_dd / 2; f_dd from the
     // difference of the nodes' differenced gradients along each edge of the cell. The quadratic
@@ -334,7 +367,9 @@ Real LevelSet::secondOrderCorrection(const Stencil &stencil) const
         bend = std::max(bend, std::abs(jump));
     }
     const Real full = 0.125, none = 0.25;
-    return correction * std::clamp((none - bend) / (none - full), Real(0), Real(1));
+    const Real holds = std::clamp((none - bend) / (none - full), Real(0), Real(1));
+    model_fails = 1.0 - holds;
+    return correction * holds;
 }
 
 Real LevelSet::probeSignedDistance(const Vecd &point) const

@@ -45,6 +45,13 @@ class LevelSet
      *  along an edge serve the particles' wall model better than the faces' own. */
     LevelSet(const Shape &shape, Real spacing, Real band_width, bool edges_have_middles = false);
 
+    /** From now on phi at points within `reach` inside the surface (and everywhere outside it)
+     *  is the exact shape's distance where the quadratic model of phi fails (see
+     *  secondOrderCorrection()): at sharp edges and corners, and blended in as the model fades.
+     *  probe() with a stencil still interpolates, as the per-node fields interpolated with the
+     *  stencil do (see MissingNeighbourIntegral). The shape must outlive the level set. */
+    void useExactDistanceWhereSharp(const Shape &exact_shape, Real reach);
+
     Real probeSignedDistance(const Vecd &point) const;
     /** Unit outward normal; zero far from the surface where phi is flat. */
     Vecd probeNormal(const Vecd &point) const;
@@ -103,8 +110,9 @@ class LevelSet
 
     void interpolate(const Vecd &point, Real *phi, Vecd *gradient, Stencil *stencil = nullptr) const;
     /** The error of multilinear interpolation in the stencil's cell, sum_d w_d (1 - w_d) h^2
-     *  phi_dd / 2, with phi_dd from the nodes' gradients along the cell's edges. */
-    Real secondOrderCorrection(const Stencil &stencil) const;
+     *  phi_dd / 2, with phi_dd from the nodes' gradients along the cell's edges; model_fails is
+     *  0 where the quadratic model holds, rising to 1 where it is left out. */
+    Real secondOrderCorrection(const Stencil &stencil, Real &model_fails) const;
     /** The cell holding a point and the point's fractions across it; false outside the mesh. */
     bool locateCell(const Vecd &point, Arrayi &cell, Vecd &weight) const;
     Arrayi blockIndex(std::size_t linear) const;
@@ -121,5 +129,7 @@ class LevelSet
     std::vector<StoredReal> phi_;
     std::vector<StoredVector> gradient_;
     std::vector<char> beside_middle_; // the node's neighbour lies across the middle of a part
+    const Shape *exact_shape_ = nullptr; // see useExactDistanceWhereSharp()
+    Real exact_reach_ = 0.0;
 };
 } // namespace bodyfit

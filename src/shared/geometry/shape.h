@@ -6,6 +6,7 @@
 #include "bounding_box.h"
 
 #include <string>
+#include <vector>
 
 namespace bodyfit
 {
@@ -32,6 +33,9 @@ class Shape
         return signedDistanceWithin(point, max_distance);
     }
     virtual BoundingBox boundingBox() const = 0;
+    /** Boxes whose union holds the shape, one per part for a shape of separate parts: estimates
+     *  of the particles a shape holds must not count the empty space between parts far apart. */
+    virtual std::vector<BoundingBox> partBoxes() const { return {boundingBox()}; }
 
   private:
     std::string name_;

@@ -43,7 +43,7 @@ std::uint64_t splitmix64(std::uint64_t x)
 
 void generateLatticeParticles(SPHBody &body)
 {
-    requireMemoryForParticles(body.shape().boundingBox(), body.dx(), body.name());
+    requireMemoryForParticles(body.shape().partBoxes(), body.dx(), body.name());
 
     Arrayi lower, upper;
     latticeRange(body, lower, upper);
