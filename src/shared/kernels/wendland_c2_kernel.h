@@ -15,7 +15,7 @@ class WendlandC2Kernel
 
     explicit WendlandC2Kernel(Real smoothing_length)
         : h_(smoothing_length), inv_h_(1.0 / smoothing_length),
-          alpha_(wendlandC2Normalization(smoothing_length)) {}
+          alpha_(wendlandC2Normalization(smoothing_length)), minus_five_alpha_over_h2_(-5.0 * alpha_ * inv_h_ * inv_h_) {}
 
     Real smoothingLength() const { return h_; }
     Real cutoffRadius() const { return 2.0 * h_; }
@@ -39,7 +39,18 @@ class WendlandC2Kernel
         return -5.0 * alpha_ * inv_h_ * q * s * s * s;
     }
 
+    /** dW/dr / r = -5 alpha (1 - q/2)^3 / h^2, finite at r = 0: the factor of r_ij in
+     *  grad W_ij, without a division per neighbour. */
+    Real dWOverR(Real r) const
+    {
+        const Real q = r * inv_h_;
+        if (q >= 2.0)
+            return 0.0;
+        const Real s = 1.0 - 0.5 * q;
+        return minus_five_alpha_over_h2_ * s * s * s;
+    }
+
   private:
-    Real h_, inv_h_, alpha_;
+    Real h_, inv_h_, alpha_, minus_five_alpha_over_h2_;
 };
 } // namespace bodyfit

@@ -4,14 +4,16 @@
 
 namespace bodyfit
 {
-std::size_t removeCloseParticles(InnerRelation &inner, Real fraction)
+namespace
+{
+template <class Neighbours>
+std::size_t removeCloseParticlesOf(InnerRelation &inner, const Neighbours &neighbours, Real fraction)
 {
     BaseParticles &particles = inner.body().particles();
     const Real too_close = fraction * inner.body().dx();
-    inner.update();
     std::vector<char> remove(particles.size(), 0);
     tbb::parallel_for(std::size_t(0), particles.size(), [&](std::size_t j) {
-        inner.forEachNeighbor(j, [&](std::size_t i, const Vecd &, Real distance) {
+        neighbours.forEachNeighbor(j, [&](std::size_t i, const Vecd &, Real distance) {
             if (i < j && distance < too_close)
                 remove[j] = 1;
         });
@@ -28,5 +30,17 @@ std::size_t removeCloseParticles(InnerRelation &inner, Real fraction)
         inner.update();
     }
     return removed;
+}
+} // namespace
+
+std::size_t removeCloseParticles(InnerRelation &inner, Real fraction)
+{
+    inner.update();
+    return removeCloseParticlesOf(inner, inner, fraction);
+}
+
+std::size_t removeCloseParticles(InnerRelation &inner, const VerletList &pairs, Real fraction)
+{
+    return removeCloseParticlesOf(inner, pairs, fraction);
 }
 } // namespace bodyfit

@@ -5,10 +5,14 @@
 #pragma once
 
 #include "inner_relation.h"
+#include "verlet_list.h"
 
 namespace bodyfit
 {
 /** Removes every particle that has a neighbour of lower index closer than fraction * dx, then
  *  rebuilds the relation; returns how many were removed. Deterministic for any thread count. */
 std::size_t removeCloseParticles(InnerRelation &inner, Real fraction);
+/** The same with the neighbours from a Verlet list that is current for the body's particles
+ *  (not needsRebuild); the relation is rebuilt only if particles were removed. */
+std::size_t removeCloseParticles(InnerRelation &inner, const VerletList &pairs, Real fraction);
 } // namespace bodyfit

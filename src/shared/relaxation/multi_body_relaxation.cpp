@@ -12,6 +12,7 @@ MultiBodyRelaxation::MultiBodyRelaxation(const std::vector<SPHBody *> &bodies, c
         body->shape(); // throws for a body without a shape
         inner_.push_back(std::make_unique<InnerRelation>(*body));
         steps_.push_back(std::make_unique<RelaxationStep>(*inner_.back(), options));
+        steps_.back()->keepCellListCurrent(); // the other bodies' contact neighbours are found in it
     }
     for (std::size_t a = 0; a < bodies_.size(); ++a)
     {

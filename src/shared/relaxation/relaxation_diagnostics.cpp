@@ -58,7 +58,10 @@ RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real las
     const Real dx = body.dx();
     // The exact shape is asked only near the surface: the level set is off by far less than dx,
     // so a particle deeper than this by the level set is neither in the exact layer nor outside.
-    const Real exact_band = -2.0 * dx, exact_reach = 3.0 * dx;
+    // The answer is exact within a reach a little over dx; beyond it the shape may answer
+    // +-reach, which still puts a particle outside the layer on the right side, and the
+    // shorter the reach, the fewer triangles the query looks at.
+    const Real exact_band = -2.0 * dx, exact_reach = 1.1 * dx;
     const Real interior_phi = -2.0 * kernel.smoothingLength();
 
     inner.update();
@@ -77,10 +80,13 @@ RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real las
                 });
                 const double residual = gradient_sum.norm() * dx;
                 // The depth bounding aims at: dx/2, or the middle of a part thinner than dx.
+                Real target_depth = -1.0; // computed once, if needed
                 const auto target = [&] {
-                    return phi[i] >= -0.5 * dx
-                               ? SurfaceBounding::targetDepth(level_set, positions[i], phi[i], normal[i], dx)
-                               : 0.5 * dx;
+                    if (target_depth < 0.0)
+                        target_depth = phi[i] >= -0.5 * dx
+                                           ? SurfaceBounding::targetDepth(level_set, positions[i], phi[i], normal[i], dx)
+                                           : 0.5 * dx;
+                    return target_depth;
                 };
                 if (phi[i] >= -dx)
                 {

@@ -9,7 +9,7 @@ RelaxationAcceleration::RelaxationAcceleration(InnerRelation &inner, bool level_
                                                CloseRangeRepulsion repulsion)
     : LocalDynamics(inner.body()), inner_(inner), kernel_(inner.body().kernel()),
       level_set_(inner.body().shape().levelSet()), level_set_correction_(level_set_correction),
-      cutoff_(inner.body().kernel().cutoffRadius()), dx_(inner.body().dx()), repulsion_(repulsion), positions_(particles_.positions()),
+      cutoff_(inner.body().kernel().cutoffRadius()), cutoff_squared_(cutoff_ * cutoff_), dx_(inner.body().dx()), repulsion_(repulsion), positions_(particles_.positions()),
       volumes_(particles_.volumes()),
       kernel_gradient_sum_(particles_.registerVariable<Vecd>("KernelGradientSum", Vecd::Zero())),
       acceleration_(particles_.registerVariable<Vecd>("Acceleration", Vecd::Zero())),

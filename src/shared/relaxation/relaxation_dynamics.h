@@ -12,6 +12,7 @@
 #include "particle_dynamics.h"
 #include "close_range_repulsion.h"
 #include "missing_neighbour_integral.h"
+#include "verlet_list.h"
 
 #include <algorithm>
 #include <optional>
@@ -36,21 +37,41 @@ class RelaxationAcceleration : public LocalDynamics
     void interaction(std::size_t i, Real /*dt*/)
     {
         Vecd sum = Vecd::Zero(), repulsion = Vecd::Zero();
-        inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &displacement, Real distance) {
-            if (distance > 0.0)
+        if (pairs_)
+        {
+            // The Verlet list's loop written out, so that the sums stay in registers.
+            const Vecd *positions = positions_.data();
+            const Real *volumes = volumes_.data();
+            const Vecd point = positions[i];
+            for (const std::uint32_t *k = pairs_->firstCandidate(i), *last = pairs_->lastCandidate(i); k != last; ++k)
             {
-                sum += (volumes_[j] * kernel_.dW(distance) / distance) * displacement;
-                if (repulsion_.acts(distance))
-                    repulsion += (volumes_[j] * repulsion_.magnitude(distance) / distance) * displacement;
+                const Vecd displacement = point - positions[*k];
+                const Real distance_squared = displacement.squaredNorm();
+                if (distance_squared < cutoff_squared_ && distance_squared > 0.0)
+                {
+                    const Real distance = std::sqrt(distance_squared), volume = volumes[*k];
+                    sum += (volume * kernel_.dWOverR(distance)) * displacement;
+                    if (repulsion_.acts(distance))
+                        repulsion += (volume * repulsion_.magnitude(distance) / distance) * displacement;
+                }
             }
-        });
+        }
+        else
+            inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &displacement, Real distance) {
+                if (distance > 0.0)
+                {
+                    sum += (volumes_[j] * kernel_.dWOverR(distance)) * displacement;
+                    if (repulsion_.acts(distance))
+                        repulsion += (volumes_[j] * repulsion_.magnitude(distance) / distance) * displacement;
+                }
+            });
         for (std::size_t k = 0; k < contact_volumes_.size(); ++k)
         {
             const ParticleVariable<Real> &contact_volumes = *contact_volumes_[k];
             contact_->forEachNeighbor(k, i, [&](std::size_t j, const Vecd &displacement, Real distance) {
                 if (distance > 0.0)
                 {
-                    sum += (contact_volumes[j] * kernel_.dW(distance) / distance) * displacement;
+                    sum += (contact_volumes[j] * kernel_.dWOverR(distance)) * displacement;
                     if (repulsion_.acts(distance))
                         repulsion += (contact_volumes[j] * repulsion_.magnitude(distance) / distance) * displacement;
                 }
@@ -88,6 +109,10 @@ class RelaxationAcceleration : public LocalDynamics
         }
     }
 
+    /** Take the inner neighbours from a Verlet list of the body's particles, which the caller
+     *  keeps current (RelaxationStep does); null: from the inner relation's cell list. */
+    void setNeighbourList(const VerletList *pairs) { pairs_ = pairs; }
+
     /** The missing neighbours' integral on the level set; null without the level-set correction. */
     const MissingNeighbourIntegral *missingNeighbours() const
     {
@@ -108,13 +133,14 @@ class RelaxationAcceleration : public LocalDynamics
     }
 
     InnerRelation &inner_;
+    const VerletList *pairs_ = nullptr;                          // the inner neighbours, if set
     const ContactRelation *contact_ = nullptr;                   // the bodies this one touches, if any
     std::vector<const ParticleVariable<Real> *> contact_volumes_; // per contact body
     std::vector<const LevelSet *> contact_level_sets_;
     const WendlandC2Kernel &kernel_;
     const LevelSet &level_set_;
     bool level_set_correction_;
-    Real cutoff_, dx_;
+    Real cutoff_, cutoff_squared_, dx_;
     CloseRangeRepulsion repulsion_;
     std::optional<MissingNeighbourIntegral> missing_neighbours_; // with the level-set correction only
     const ParticleVariable<Vecd> &positions_;
@@ -175,6 +201,8 @@ class PositionUpdate : public LocalDynamics
             step *= longest_step_ / length;
         positions_[i] += step + std::min(0.5 * dt * dt * outward, longest_step_) * normal_[i];
     }
+    /** The farthest update() moves a particle: its capped step and the capped outward push. */
+    Real longestMove() const { return 2.0 * longest_step_; }
 
   private:
     ParticleVariable<Vecd> &positions_;
@@ -204,8 +232,20 @@ class SurfaceBounding : public LocalDynamics
           level_set_(body.shape().levelSet()), exact_shape_(body.shape().exactShape()), dx_(body.dx()),
           half_dx_(0.5 * body.dx()), longest_inward_step_(0.05 * body.dx()) {}
 
+    /** Leave alone, without probing the level set, the particles whose phi before they moved
+     *  (by at most `moved` since) was too deep for them to have reached -dx/2: the level set
+     *  changes by at most sqrt(3) times the distance (trilinear over nodes of a distance), taken
+     *  as 3. Most particles of a body are that deep. Null: probe every particle. */
+    void skipDeepParticles(const ParticleVariable<Real> *phi_before, Real moved)
+    {
+        phi_before_ = phi_before;
+        deep_phi_ = -half_dx_ - 3.0 * moved;
+    }
+
     void update(std::size_t i, Real)
     {
+        if (phi_before_ && (*phi_before_)[i] < deep_phi_)
+            return;
         Real phi;
         Vecd normal;
         level_set_.probe(positions_[i], phi, normal);
@@ -295,6 +335,8 @@ class SurfaceBounding : public LocalDynamics
     const Shape &exact_shape_;
     Real dx_, half_dx_;
     Real longest_inward_step_; // of a particle already inside: dx/20
+    const ParticleVariable<Real> *phi_before_ = nullptr; // see skipDeepParticles
+    Real deep_phi_ = 0.0;
 };
 
 /** Mean |S_i| dx over interior particles (phi < -2h): the zero-order consistency residual that

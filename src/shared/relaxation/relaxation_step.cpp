@@ -1,5 +1,9 @@
 #include "relaxation_step.h"
+#include "bodyfit_error.h"
 #include "close_pair_removal.h"
+#include "timer.h"
+
+#include <cmath>
 
 namespace bodyfit
 {
@@ -11,6 +15,13 @@ RelaxationStep::RelaxationStep(InnerRelation &inner, const RelaxationOptions &op
       time_step_(RelaxationTimeStep::stableTimeStep(inner.body().kernel(), inner.body().dx())),
       position_update_(inner.body()), surface_bounding_(inner.body()), interior_residual_(inner.body())
 {
+    if (!(options.neighbour_skin >= 0.0) || !std::isfinite(options.neighbour_skin))
+        throw InputError("relaxation: the neighbour skin must be a non-negative number of dx");
+    if (options.neighbour_skin > 0.0)
+    {
+        pairs_.emplace(inner.body().kernel().cutoffRadius(), options.neighbour_skin * inner.body().dx());
+        acceleration_.setNeighbourList(&*pairs_);
+    }
 }
 
 Real RelaxationStep::exec()
@@ -21,16 +32,59 @@ Real RelaxationStep::exec()
     return time_step_;
 }
 
-void RelaxationStep::updateConfiguration() { inner_.update(); }
+void RelaxationStep::updateConfiguration()
+{
+    Timer timer;
+    const auto &positions = inner_.body().particles().positions();
+    if (!pairs_ || pairs_->needsRebuild(positions))
+    {
+        inner_.update();
+        if (pairs_)
+            pairs_->build(inner_.cellLinkedList(), positions);
+    }
+    else if (keep_cell_list_current_)
+        inner_.update();
+    times_.neighbours += timer.lap();
+}
 
-void RelaxationStep::computeAcceleration() { acceleration_.exec(); }
+void RelaxationStep::computeAcceleration()
+{
+    Timer timer;
+    acceleration_.exec();
+    phi_before_move_ = true;
+    times_.acceleration += timer.lap();
+}
 
 void RelaxationStep::moveAndBound()
 {
+    Timer timer;
     position_update_.exec(time_step_);
+    times_.position_update += timer.lap();
+    // The acceleration's phi holds for the positions before this one update, if it ran since the
+    // last move.
+    surface_bounding_.skipDeepParticles(phi_before_move_ ? &inner_.body().particles().getVariable<Real>("Phi") : nullptr,
+                                        position_update_.longestMove());
+    phi_before_move_ = false;
     surface_bounding_.exec();
+    times_.surface_bounding += timer.lap();
     ++steps_;
     if (options_.close_pair_interval > 0 && steps_ % options_.close_pair_interval == 0)
-        removed_particles_ += removeCloseParticles(inner_, options_.close_pair_fraction);
+    {
+        const auto &positions = inner_.body().particles().positions();
+        if (pairs_)
+        {
+            // The list must hold for the moved particles; a build here serves the next step too.
+            if (pairs_->needsRebuild(positions))
+            {
+                inner_.update();
+                pairs_->build(inner_.cellLinkedList(), positions);
+            }
+            times_.neighbours += timer.lap();
+            removed_particles_ += removeCloseParticles(inner_, *pairs_, options_.close_pair_fraction);
+        }
+        else
+            removed_particles_ += removeCloseParticles(inner_, options_.close_pair_fraction);
+        times_.close_pairs += timer.lap();
+    }
 }
 } // namespace bodyfit

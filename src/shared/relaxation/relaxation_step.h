@@ -3,6 +3,9 @@
 #pragma once
 
 #include "relaxation_dynamics.h"
+#include "verlet_list.h"
+
+#include <optional>
 
 namespace bodyfit
 {
@@ -17,6 +20,20 @@ struct RelaxationOptions
      *  close_pair_fraction * dx (see close_pair_removal.h); 0: never. */
     int close_pair_interval = 10;
     Real close_pair_fraction = 0.3;
+    /** The skin of the inner neighbours' Verlet list, in dx (verlet_list.h): rebuilt once some
+     *  particle has moved half of it. 0: the cell list, rebuilt at every step. */
+    Real neighbour_skin = 0.3;
+};
+
+/** Wall-clock seconds a RelaxationStep spent in each of its parts, summed over its steps. */
+struct RelaxationStepTimes
+{
+    double neighbours = 0;       // the displacement check, and the cell and Verlet list builds
+    double acceleration = 0;     // kernel sums, close-range repulsion, level set, missing neighbours
+    double position_update = 0;
+    double surface_bounding = 0;
+    double close_pairs = 0;
+    double total() const { return neighbours + acceleration + position_update + surface_bounding + close_pairs; }
 };
 
 class RelaxationStep
@@ -40,10 +57,20 @@ class RelaxationStep
     const RelaxationAcceleration &acceleration() const { return acceleration_; }
     /** Particles removed so far as too close to another. */
     std::size_t removedParticles() const { return removed_particles_; }
+    /** Rebuild the body's cell list at every step even while the Verlet list holds: other bodies
+     *  find their contact neighbours in it (MultiBodyRelaxation). */
+    void keepCellListCurrent() { keep_cell_list_current_ = true; }
+    /** The inner neighbours' Verlet list; null with RelaxationOptions::neighbour_skin 0. */
+    const VerletList *neighbourList() const { return pairs_ ? &*pairs_ : nullptr; }
+    const RelaxationStepTimes &times() const { return times_; }
 
   private:
     InnerRelation &inner_;
     RelaxationOptions options_;
+    std::optional<VerletList> pairs_;
+    bool keep_cell_list_current_ = false;
+    bool phi_before_move_ = false; // the acceleration's Phi is that of the current positions
+    RelaxationStepTimes times_;
     int steps_ = 0;
     std::size_t removed_particles_ = 0;
     InteractionDynamics<RelaxationAcceleration> acceleration_;
