@@ -11,6 +11,8 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(BODYFIT_BUILD_TESTS "Build the unit tests and case regression tests" ON)
 option(BODYFIT_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(BODYFIT_SANITIZE "Build with clang's sanitizers and libFuzzer instrumentation (cmake/sanitize.cmake)" OFF)
+include(cmake/sanitize.cmake)
 
 find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -82,6 +84,7 @@ include(cmake/install.cmake)
 
 if(BODYFIT_BUILD_TESTS)
   add_subdirectory(tests)
+  add_subdirectory(tests/fuzz) # the parsers' fuzz targets and their regression inputs
 endif()
 if(BODYFIT_BUILD_BENCH)
   add_subdirectory(bench)

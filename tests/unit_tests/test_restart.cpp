@@ -117,7 +117,8 @@ struct FallingBlock
 template <typename T>
 bool sameBytes(const ParticleVariable<T> &a, const ParticleVariable<T> &b)
 {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+    // Empty variables have no data pointer, which memcmp must not be given.
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 } // namespace
 

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <fstream>
 #include <filesystem>
+#include <iterator>
+#include <string>
 
 namespace bodyfit
 {
@@ -74,10 +76,59 @@ std::string formatByContent(const std::string &path, const std::string &extensio
     return extension;
 }
 
+/** Simbody's XML parser (TinyXML) aborts on an assertion, or reads past its buffer, when a file
+ *  ends inside a tag, a quoted value, a comment or a CDATA section, or has a NUL byte; so every
+ *  such construct must close before the end of the file before Simbody sees it. */
+void requireClosedXmlMarkup(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string what = "mesh file '" + path + "' is not a complete VTK XML file: ";
+    const auto nul = text.find('\0');
+    if (nul != std::string::npos)
+        throw InputError(what + "it has a NUL byte at offset " + std::to_string(nul) +
+                         " (bodyfit reads VTP files with ASCII data arrays)");
+    // The offset past `end`, searched from `from`, for a construct opened at `opened`.
+    const auto closes = [&](std::size_t opened, std::size_t from, const char *end, const char *construct) {
+        const auto at = text.find(end, from);
+        if (at == std::string::npos)
+            throw InputError(what + "a " + construct + " opened at offset " + std::to_string(opened) + " never closes");
+        return at + std::char_traits<char>::length(end);
+    };
+    std::size_t at = text.find('<');
+    while (at != std::string::npos)
+    {
+        std::size_t next;
+        if (text.compare(at, 4, "<!--") == 0)
+            next = closes(at, at + 4, "-->", "comment");
+        else if (text.compare(at, 9, "<![CDATA[") == 0)
+            next = closes(at, at + 9, "]]>", "CDATA section");
+        else
+        {
+            // A tag or declaration: quoted values skipped whole, up to the first '>' outside them.
+            next = std::string::npos;
+            for (std::size_t i = at + 1; i < text.size() && next == std::string::npos; ++i)
+            {
+                if (text[i] == '"' || text[i] == '\'')
+                    i = closes(i, i + 1, text[i] == '"' ? "\"" : "'", "quoted value") - 1;
+                else if (text[i] == '<')
+                    throw InputError(what + "a tag opened at offset " + std::to_string(at) + " holds a '<'");
+                else if (text[i] == '>')
+                    next = i + 1;
+            }
+            if (next == std::string::npos)
+                throw InputError(what + "a tag opened at offset " + std::to_string(at) + " never closes");
+        }
+        at = text.find('<', next);
+    }
+}
+
 SurfaceMesh readThroughSimbody(const std::string &path, const std::string &format)
 {
     if (!std::filesystem::exists(path))
         throw InputError("mesh file '" + path + "' does not exist");
+    if (format == ".vtp")
+        requireClosedXmlMarkup(path);
     SimTK::PolygonalMesh polygons;
     try
     {

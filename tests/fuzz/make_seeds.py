@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""Seed corpora for the fuzz targets, made from the project's own assets: the first triangles of
+some assets/*.stl as binary STL, ASCII STL, OBJ and VTP; reload files (versions 1 and 2) of the
+sphere's vertices scaled into fuzz_reload.cpp's box; and command lines from the bodyfit command's
+--help. Usage: make_seeds.py ASSETS_DIR CORPUS_DIR (one folder per target is made in CORPUS_DIR)."""
+import os
+import struct
+import sys
+
+TRIANGLES = 24  # small seeds keep libFuzzer's inputs short and its iterations fast
+ASSETS = ["sphere_R40.stl", "heart.stl", "owsc_base.stl", "owsc_tank_space.stl", "stent_cypher.stl"]
+
+
+def read_triangles(path, count):
+    with open(path, "rb") as f:
+        data = f.read(84 + 50 * count)
+    n = min(struct.unpack("<I", data[80:84])[0], count)
+    triangles = []
+    for t in range(n):
+        record = data[84 + 50 * t: 84 + 50 * (t + 1)]
+        values = struct.unpack("<12f", record[:48])
+        triangles.append([values[3:6], values[6:9], values[9:12]])
+    return triangles
+
+
+def welded(triangles):
+    index, vertices, faces = {}, [], []
+    for triangle in triangles:
+        face = []
+        for vertex in triangle:
+            if vertex not in index:
+                index[vertex] = len(vertices)
+                vertices.append(vertex)
+            face.append(index[vertex])
+        faces.append(face)
+    return vertices, faces
+
+
+def write(folder, name, data):
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, name), "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def binary_stl(triangles):
+    out = bytearray(b"bodyfit fuzz seed".ljust(80, b" ") + struct.pack("<I", len(triangles)))
+    for t in triangles:
+        out += struct.pack("<3f", 0.0, 0.0, 0.0) + b"".join(struct.pack("<3f", *v) for v in t) + b"\0\0"
+    return bytes(out)
+
+
+def ascii_stl(triangles):
+    lines = ["solid seed"]
+    for t in triangles:
+        lines += ["  facet normal 0 0 0", "    outer loop"]
+        lines += ["      vertex %.9g %.9g %.9g" % v for v in t]
+        lines += ["    endloop", "  endfacet"]
+    return "\n".join(lines + ["endsolid seed", ""])
+
+
+def obj(triangles, with_slashes):
+    vertices, faces = welded(triangles)
+    lines = ["# fuzz seed"] + ["v %.9g %.9g %.9g" % v for v in vertices]
+    if with_slashes:
+        lines += ["vt 0 0", "vn 0 0 1"]
+        lines += ["f " + " ".join("%d/1/1" % (i + 1) for i in f) for f in faces]
+    else:
+        lines += ["f " + " ".join(str(i + 1) for i in f) for f in faces]
+    return "\n".join(lines + [""])
+
+
+def vtp(triangles):
+    vertices, faces = welded(triangles)
+    return ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian">\n'
+            '<PolyData>\n<Piece NumberOfPoints="%d" NumberOfPolys="%d">\n<Points>\n'
+            '<DataArray type="Float32" NumberOfComponents="3" format="ascii">\n%s\n</DataArray>\n</Points>\n'
+            '<Polys>\n<DataArray type="Int32" Name="connectivity" format="ascii">\n%s\n</DataArray>\n'
+            '<DataArray type="Int32" Name="offsets" format="ascii">\n%s\n</DataArray>\n'
+            '</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n') % (
+        len(vertices), len(faces), "\n".join("%.9g %.9g %.9g" % v for v in vertices),
+        " ".join(str(i) for f in faces for i in f), " ".join(str(3 * (k + 1)) for k in range(len(faces))))
+
+
+def reload_file(points, identity):
+    """particle_output.h's layout; identity (name, dx, lower, upper) makes it version 2."""
+    out = bytearray(b"BODYFIT-RELOAD" + struct.pack("<IIQ", 2 if identity else 1, 3, len(points)))
+    if identity:
+        name, dx, lower, upper = identity
+        out += struct.pack("<I", len(name)) + name.encode() + struct.pack("<7d", dx, *lower, *upper)
+    for p in points:
+        out += struct.pack("<3d", *p)
+    out += b"".join(struct.pack("<d", 0.001) for _ in points)
+    return bytes(out)
+
+
+COMMAND_LINES = [
+    ["--help"], ["--version"], ["generate", "--help"],
+    ["generate", "assets/sphere_R40.stl", "--dx", "4"],
+    ["generate", "mesh.stl", "--dx", "0.5", "--scale", "2", "--translate", "-5,0,1e-3", "--steps", "100",
+     "--seed", "7", "--perturbation", "0.1", "--threads", "2", "--out", "out", "--format", "vtp,csv,reload,ply,h5part"],
+    ["generate", "mesh.obj", "--dx=1", "--tolerance", "1e-4", "--refinement", "2", "--dry-run", "--quiet"],
+    ["generate", "--", "-mesh.vtp", "--dx", "3"],
+]
+
+
+def main():
+    assets, corpus = sys.argv[1], sys.argv[2]
+    for asset in ASSETS:
+        triangles = read_triangles(os.path.join(assets, asset), TRIANGLES)
+        stem = asset[:-4]
+        write(os.path.join(corpus, "stl_binary"), stem + ".stl", binary_stl(triangles))
+        write(os.path.join(corpus, "stl_ascii"), stem + ".stl", ascii_stl(triangles))
+        write(os.path.join(corpus, "obj"), stem + ".obj", obj(triangles, False))
+        write(os.path.join(corpus, "obj"), stem + "_slashes.obj", obj(triangles, True))
+        write(os.path.join(corpus, "vtp"), stem + ".vtp", vtp(triangles))
+    # The sphere (radius 40 about the origin) scaled into the box [-0.5, 0.5]^3 of fuzz_reload.cpp.
+    sphere, _ = welded(read_triangles(os.path.join(assets, "sphere_R40.stl"), TRIANGLES))
+    points = [tuple(c / 100.0 for c in v) for v in sphere]
+    identity = ("block", 0.1, (-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
+    write(os.path.join(corpus, "reload"), "sphere_v2.reload", reload_file(points, identity))
+    write(os.path.join(corpus, "reload"), "sphere_v1.reload", reload_file(points, None))
+    write(os.path.join(corpus, "reload"), "empty_v2.reload", reload_file([], identity))
+    for k, words in enumerate(COMMAND_LINES):
+        write(os.path.join(corpus, "command_line"), "line%d" % k, "\0".join(words))
+
+
+if __name__ == "__main__":
+    main()
