@@ -215,7 +215,9 @@ void requirePlannedMemory(const GenerationPlan &plan)
     std::ostringstream what;
     what.precision(3);
     what << "about " << plan.estimate.expected_particles << " particles at dx = " << plan.options.dx
-         << " and their level set";
+         << " and their level set (particles " << formatBytes(plan.estimate.particle_bytes) << ", level set "
+         << formatBytes(plan.estimate.level_set_bytes)
+         << ": its block index covers the whole bounding box, the space between separate parts included)";
     requireMemory(plan.estimate.peakBytes(), what.str());
 }
 
