@@ -3,6 +3,7 @@
 #include "density_summation.h"
 #include "fluid_particles.h"
 #include "fluid_time_step.h"
+#include "lattice_gradient_consistency.h"
 #include "lattice_generator.h"
 #include "pressure_relaxation.h"
 #include "rigid_solid.h"
@@ -86,6 +87,35 @@ TEST(FluidDynamics, UniformPressureGivesNoInteriorAcceleration)
     EXPECT_LT(acc[c.centre].norm(), 1e-9);
     // At the edge the missing neighbours leave the pressure unbalanced: outwards, about p / (rho h).
     EXPECT_GT(-acc[0].dot(Vecd(1, 1).normalized()), 2000.0 / 1005.0 / 0.13 * 0.1);
+}
+
+TEST(FluidDynamics, NormalisedPressureTermRecoversALinearGradient)
+{
+    // p = 200 (y - y_centre) Pa: the plain term recovers C = latticeGradientConsistency of the
+    // gradient, the normalised one all of it (to the volumes' 1e-4 variation within the kernel).
+    WaterSquare c;
+    const Real C = latticeGradientConsistency(c.water.kernel(), 0.1);
+    EXPECT_GT(C, 0.96); // h = 1.3 dx: a few per cent short of the continuum's 1
+    EXPECT_LT(C, 0.99);
+    InnerRelation inner(c.water);
+    ContactRelation contact(c.water, {&c.none});
+    ComplexRelation complex(inner, contact);
+    auto &rho = c.water.particles().getVariable<Real>("Density");
+    const auto &pos = c.water.particles().positions();
+    const auto &acc = c.water.particles().getVariable<Vecd>("Acceleration");
+    const Real y0 = pos[c.centre][1];
+    const Vecd exact = -Vecd(0.0, 200.0) / 1000.0;
+    for (const Real scale : {Real(1), 1 / C})
+    {
+        for (std::size_t i = 0; i < rho.size(); ++i)
+            rho[i] = 1000.0 + 0.5 * (pos[i][1] - y0);
+        auto &a = c.water.particles().getVariable<Vecd>("Acceleration");
+        std::fill(a.begin(), a.end(), Vecd::Zero());
+        Dynamics1Level<PressureRelaxationRiemann> pressure(complex, scale);
+        pressure.exec(0.0);
+        EXPECT_NEAR(acc[c.centre][0], 0.0, 1e-9);
+        EXPECT_NEAR(acc[c.centre][1], exact[1] * C * scale, 1e-4 * std::abs(exact[1])) << "scale " << scale;
+    }
 }
 
 TEST(FluidDynamics, TimeStepsMatchHandComputedValues)

@@ -2,6 +2,8 @@
 // the interface velocities of the acoustic Riemann solver give the density change rate (a wall
 // particle's velocity mirrors the fluid's about its own), and the velocity jump's dissipation
 // becomes the acceleration the next first half starts from. The density then completes the step.
+// gradient_scale multiplies the velocity divergence: the first half's pressure-term scale, so
+// that the pressure forces' work stays what the elastic energy loses.
 #pragma once
 
 #include "fluid_wall_dynamics.h"
@@ -12,8 +14,8 @@ namespace bodyfit
 class DensityRelaxationRiemann : public FluidWallDynamics
 {
   public:
-    explicit DensityRelaxationRiemann(ComplexRelation &complex)
-        : FluidWallDynamics(complex, "DensityRelaxationRiemann"), riemann_(fluid_),
+    explicit DensityRelaxationRiemann(ComplexRelation &complex, Real gradient_scale = 1.0)
+        : FluidWallDynamics(complex, "DensityRelaxationRiemann"), riemann_(fluid_), gradient_scale_(gradient_scale),
           rho_(particles_.getVariable<Real>("Density", "DensityRelaxationRiemann")),
           drho_dt_(particles_.getVariable<Real>("DensityChangeRate", "DensityRelaxationRiemann")),
           mass_(particles_.getVariable<Real>("Mass", "DensityRelaxationRiemann")), volume_(particles_.volumes()),
@@ -47,7 +49,7 @@ class DensityRelaxationRiemann : public FluidWallDynamics
                 p_dissipation += riemann_.dissipativePressureJump(jump.dot(n_j)) * dW_V * n_j;
             });
         }
-        drho_dt_[i] += density_change_rate * rho_[i];
+        drho_dt_[i] += density_change_rate * gradient_scale_ * rho_[i];
         acc_[i] = p_dissipation / rho_[i];
     }
 
@@ -59,6 +61,7 @@ class DensityRelaxationRiemann : public FluidWallDynamics
 
   private:
     AcousticRiemannSolver riemann_;
+    Real gradient_scale_;
     ParticleVariable<Real> &rho_, &drho_dt_, &mass_, &volume_;
     ParticleVariable<Vecd> &pos_, &vel_, &acc_;
 };

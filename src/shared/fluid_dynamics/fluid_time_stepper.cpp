@@ -1,5 +1,6 @@
 #include "fluid_time_stepper.h"
 #include "fluid_input_checks.h"
+#include "lattice_gradient_consistency.h"
 
 #include <chrono>
 
@@ -19,8 +20,11 @@ const FluidTimeStepperOptions &checked(ComplexRelation &complex, const FluidTime
 
 FluidTimeStepper::FluidTimeStepper(ComplexRelation &fluid_walls, const FluidTimeStepperOptions &options)
     : complex_(fluid_walls), fluid_(fluid_walls.body()), options_(checked(fluid_walls, options)),
-      gravity_(fluid_, options.gravity), density_summation_(fluid_walls), pressure_relaxation_(fluid_walls),
-      density_relaxation_(fluid_walls), advection_step_(fluid_, options.reference_speed, options.advection_cfl),
+      gradient_scale_(options.lattice_gradient_normalisation
+                          ? 1.0 / latticeGradientConsistency(fluid_.kernel(), fluid_.dx())
+                          : 1.0),
+      gravity_(fluid_, options.gravity), density_summation_(fluid_walls),
+      pressure_relaxation_(fluid_walls, gradient_scale_), density_relaxation_(fluid_walls, gradient_scale_), advection_step_(fluid_, options.reference_speed, options.advection_cfl),
       acoustic_step_(fluid_, options.acoustic_cfl), health_check_(fluid_)
 {
     if (options.viscosity)

@@ -30,6 +30,9 @@ struct FluidTimeStepperOptions
     Real acoustic_cfl = 0.6;
     bool viscosity = true;
     bool transport_velocity_correction = false; // for confined flows
+    // Divide the pressure term and the velocity divergence by latticeGradientConsistency, so that
+    // a fluid at rest settles at rho g H rather than about 3 % above it.
+    bool lattice_gradient_normalisation = false;
     int sort_every = 100;                       // advection steps between sorting particles by cell (0: never)
 };
 
@@ -69,6 +72,9 @@ class FluidTimeStepper
     Real time() const { return time_; }
     const FluidStepStatistics &statistics() const { return statistics_; }
     const FluidTimeStepperOptions &options() const { return options_; }
+    /** What the pressure term is multiplied by (1, or 1 / latticeGradientConsistency): give it
+     *  to a FluidForceOnSolid so that the wall feels what the fluid feels. */
+    Real pressureGradientScale() const { return gradient_scale_; }
     /** The reference kernel sum the density summation scales by. */
     Real referenceKernelSum() const { return density_summation_.referenceKernelSum(); }
 
@@ -78,6 +84,7 @@ class FluidTimeStepper
     ComplexRelation &complex_;
     SPHBody &fluid_;
     FluidTimeStepperOptions options_;
+    Real gradient_scale_;
     SimpleDynamics<GravityAcceleration> gravity_;
     InteractionWithUpdate<DensitySummationFreeSurface> density_summation_;
     Dynamics1Level<PressureRelaxationRiemann> pressure_relaxation_;

@@ -3,6 +3,8 @@
 // acoustic Riemann solver between fluid particles, and between a fluid particle and its walls
 // (wall_pair_force.h), give the acceleration; the velocity then completes the step. The pressure
 // jump's dissipation goes to the density change rate, which the second half completes.
+// gradient_scale multiplies the pressure term (1, or 1 / latticeGradientConsistency to make a
+// fluid at rest exact); the second half must take the same for its velocity divergence.
 #pragma once
 
 #include "fluid_wall_dynamics.h"
@@ -14,8 +16,8 @@ namespace bodyfit
 class PressureRelaxationRiemann : public FluidWallDynamics
 {
   public:
-    explicit PressureRelaxationRiemann(ComplexRelation &complex)
-        : FluidWallDynamics(complex, "PressureRelaxationRiemann"), riemann_(fluid_),
+    explicit PressureRelaxationRiemann(ComplexRelation &complex, Real gradient_scale = 1.0)
+        : FluidWallDynamics(complex, "PressureRelaxationRiemann"), riemann_(fluid_), gradient_scale_(gradient_scale),
           rho_(particles_.getVariable<Real>("Density", "PressureRelaxationRiemann")),
           p_(particles_.getVariable<Real>("Pressure", "PressureRelaxationRiemann")),
           drho_dt_(particles_.getVariable<Real>("DensityChangeRate", "PressureRelaxationRiemann")),
@@ -56,7 +58,7 @@ class PressureRelaxationRiemann : public FluidWallDynamics
                 rho_dissipation += riemann_.dissipativeVelocityJump(p_i - p_wall) * dW_V;
             });
         }
-        acc_[i] += acceleration / rho_i;
+        acc_[i] += acceleration * gradient_scale_ / rho_i;
         drho_dt_[i] = rho_dissipation * rho_i;
     }
 
@@ -64,6 +66,7 @@ class PressureRelaxationRiemann : public FluidWallDynamics
 
   private:
     AcousticRiemannSolver riemann_;
+    Real gradient_scale_;
     ParticleVariable<Real> &rho_, &p_, &drho_dt_, &mass_, &volume_;
     ParticleVariable<Vecd> &pos_, &vel_, &acc_, &acc_prior_;
 };

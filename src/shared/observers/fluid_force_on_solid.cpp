@@ -67,7 +67,7 @@ FluidLoad FluidForceOnSolid::measure(const Vecd &torque_point)
             if (mu_ > 0.0)
                 viscous -= wallViscousPairForce(mu_, v[i], v_w, distance, h, volume[i], V_j, dW);
         });
-        pressure_force_[j] = pressure;
+        pressure_force_[j] = pressure * pressure_scale_;
         viscous_force_[j] = viscous;
     };
     if (part_)

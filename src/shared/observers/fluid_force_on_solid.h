@@ -38,6 +38,9 @@ class FluidForceOnSolid
     /** On a part of the solid only (a flap, a sensor's patch). */
     FluidForceOnSolid(BodyPart &solid_part, SPHBody &fluid);
 
+    /** The fluid's pressure-term scale (FluidTimeStepper::pressureGradientScale()), 1 unless set. */
+    void setPressureGradientScale(Real scale) { pressure_scale_ = scale; }
+
     /** Sums over the solid's (part's) particles now; reads the fluid's cell-linked list, which
      *  must be current. */
     FluidLoad measure(const Vecd &torque_point = Vecd::Zero());
@@ -48,6 +51,7 @@ class FluidForceOnSolid
     SPHBody &fluid_;
     ContactRelation contact_;
     Real mu_;
+    Real pressure_scale_ = 1.0;
     ParticleVariable<Vecd> &pressure_force_, &viscous_force_;
 };
 } // namespace bodyfit

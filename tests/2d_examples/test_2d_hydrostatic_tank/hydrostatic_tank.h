@@ -14,6 +14,7 @@
 #include "fluid_input_checks.h"
 #include "fluid_probe.h"
 #include "fluid_time_stepper.h"
+#include "lattice_gradient_consistency.h"
 #include "mesh_iterators.h"
 #include "multi_body_relaxation.h"
 #include "rigid_solid.h"
@@ -54,20 +55,6 @@ inline std::pair<Real, Real> surfaceHeightRange(const BaseParticles &particles, 
     return {low->second, high->second};
 }
 
-/** sum_j V_j (-dW/r) x_j^2 over a full lattice around one of its points: how much of a linear
- *  field's gradient the pressure term -(p_i + p_j) grad W_ij V_j recovers (1 in the continuum). */
-inline Real latticeGradientConsistency(const WendlandC2Kernel &kernel, Real dx)
-{
-    const int reach = static_cast<int>(std::ceil(kernel.cutoffRadius() / dx));
-    Real sum = 0.0;
-    forEachIndexInBox(Arrayi::Constant(-reach), Arrayi::Constant(reach + 1), [&](const Arrayi &n) {
-        const Real r = n.cast<Real>().matrix().norm() * dx;
-        if (r > 0.0)
-            sum -= kernel.dW(r) / r * std::pow(n[0] * dx, 2) * std::pow(dx, Dimensions);
-    });
-    return sum;
-}
-
 inline int run(int argc, char *argv[], const CaseSetup &setup)
 try
 {
@@ -76,7 +63,7 @@ try
     defaults.output = "output/" + setup.name;
     CommandLine command_line("Hydrostatic tank: water 1 m deep settling under gravity (H/dx = --resolution).",
                              defaults);
-    bool check = false, dry_run = false;
+    bool check = false, dry_run = false, gradient_normalisation = true;
     double end_time = setup.end_time, settle = 0.5 * setup.end_time, perturbation = 0.25, skin = 0.0, c0_factor = 10.0;
     int relax_steps = 500;
     command_line.addOptions()                                                                          //
@@ -90,7 +77,9 @@ try
          "relaxation steps of water and walls together (0: start from the lattice)")              //
         ("skin", po::value<double>(&skin)->default_value(skin),
          "neighbour skin in dx (0: rebuild the cell lists every advection step)")                      //
-        ("c0-factor", po::value<double>(&c0_factor)->default_value(c0_factor), "c0 / sqrt(gH)");
+        ("c0-factor", po::value<double>(&c0_factor)->default_value(c0_factor), "c0 / sqrt(gH)") //
+        ("gradient-normalisation", po::value<bool>(&gradient_normalisation)->default_value(gradient_normalisation),
+         "divide the pressure term by its lattice gradient consistency (a fluid at rest settles at rho0 g H)");
     if (!command_line.parse(argc, argv))
         return 0;
     const RunOptions &run = command_line.options();
@@ -153,6 +142,7 @@ try
     FluidTimeStepperOptions options;
     options.gravity = gravity;
     options.reference_speed = u_ref;
+    options.lattice_gradient_normalisation = gradient_normalisation;
     FluidTimeStepper stepper(water_complex, options);
     BodyPartByCell whole_tank(water, "WholeTank", BoxShape("TankInside", Vecd::Zero(), setup.tank_size));
     SimpleDynamics<DampingZone> settling(whole_tank, 20.0);
@@ -220,13 +210,16 @@ try
     printFilesWritten(std::cout);
     if (!check)
         return 0;
-    // The settled pressure gradient is rho0 g over the pressure term's gradient consistency (0.974
-    // in 2-D, 0.979 in 3-D at h = 1.3 dx), so the bottom pressure may exceed rho0 g H by that much
-    // (the 1 % needs a kernel gradient correction). After the damping the particle-scale
+    // Without the normalisation the settled gradient is rho0 g over the pressure term's lattice
+    // gradient consistency (0.974 in 2-D, 0.979 in 3-D at h = 1.3 dx), so the bottom pressure may
+    // exceed rho0 g H by that. With it the gradient is rho0 g, but the SPH free surface lies at the
+    // top particles (their density summation misses the fluid above), half a spacing below the
+    // water's: the bound is the 1 % plus dx / 2H. After the damping the particle-scale
     // acoustic noise stays: the Riemann dissipation is limited to O(rho0 u^2), nothing for small
     // u. The total energy is sampled with that noise's kinetic-elastic exchange, so it may rise by
     // up to the kinetic energy the RMS bound allows.
-    const Real pressure_bound = std::max(0.01, 1.0 / latticeGradientConsistency(water.kernel(), dx) - 1.0);
+    const Real pressure_bound =
+        gradient_normalisation ? 0.01 + 0.5 * dx / depth : 1.0 / latticeGradientConsistency(water.kernel(), dx) - 1.0;
     const Real rms_bound = 3e-3, noise_energy = 0.5 * rho0 * water_top.prod() * std::pow(rms_bound * u_ref, 2);
     QualityCheck quality;
     quality.expectAtMost("bottom pressure error (fraction of rho0 g H)", pressure_error, pressure_bound);
