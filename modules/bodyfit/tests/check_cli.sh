@@ -261,7 +261,7 @@ expect_error "output folder" generate "$mesh" --dx 8 --steps 1 --out "$work/a_fi
 printf '<VTKFile type="PolyData"><PolyData><Piece NumberOfPoints="3"' >"$work/cut.vtp"
 expect_error "cut.vtp" generate "$work/cut.vtp" --dx 1
 check "a damaged VTP is one error line (not Simbody's nested exception dump)" \
-    bash -c "[ \$(wc -l <'$work/bad.err') -eq 1 ] && grep -q 'Error parsing Element' '$work/bad.err' && ! grep -q 'SimTK Exception' '$work/bad.err'"
+    bash -c "[ \$(wc -l <'$work/bad.err') -eq 1 ] && grep -q 'never closes' '$work/bad.err' && ! grep -q 'SimTK Exception' '$work/bad.err'"
 cp "$mesh" "$work/binary_stl.obj"
 run renamed generate "$work/binary_stl.obj" --dx 8 --dry-run
 check "a binary STL named .obj is read as STL (by its content): 81920 triangles (exit $status)" \

@@ -123,12 +123,37 @@ void requireClosedXmlMarkup(const std::string &path)
     }
 }
 
+/** Simbody's OBJ reader quotes a vertex line it cannot parse in a message formatted into a fixed
+ *  stack buffer, which a long line overflows (the program aborts); such lines are refused first. */
+void requireShortObjVertexLines(const std::string &path)
+{
+    constexpr std::size_t longest = 256;
+    std::ifstream in(path, std::ios::binary);
+    std::string line, continuation;
+    for (std::size_t number = 1; std::getline(in, line); ++number)
+    {
+        while (!line.empty() && line.back() == '\\' && std::getline(in, continuation)) // joined as Simbody does
+        {
+            line.back() = ' ';
+            line += continuation;
+        }
+        const auto first = line.find_first_not_of(" \t\r\v\f");
+        const bool vertex = first != std::string::npos && line[first] == 'v' &&
+                            (first + 1 == line.size() || std::isspace(static_cast<unsigned char>(line[first + 1])));
+        if (vertex && line.size() > longest)
+            throw InputError("mesh file '" + path + "', line " + std::to_string(number) + ": a vertex line of " +
+                             std::to_string(line.size()) + " characters (at most " + std::to_string(longest) + ")");
+    }
+}
+
 SurfaceMesh readThroughSimbody(const std::string &path, const std::string &format)
 {
     if (!std::filesystem::exists(path))
         throw InputError("mesh file '" + path + "' does not exist");
     if (format == ".vtp")
         requireClosedXmlMarkup(path);
+    else
+        requireShortObjVertexLines(path);
     SimTK::PolygonalMesh polygons;
     try
     {
