@@ -9,6 +9,7 @@
 #include <fstream>
 #include <filesystem>
 #include <iterator>
+#include <regex>
 #include <string>
 
 namespace bodyfit
@@ -103,9 +104,21 @@ void requireClosedXmlMarkup(const std::string &path)
             next = closes(at, at + 4, "-->", "comment");
         else if (text.compare(at, 9, "<![CDATA[") == 0)
             next = closes(at, at + 9, "]]>", "CDATA section");
+        else if (at + 1 < text.size() && !std::isalpha(static_cast<unsigned char>(text[at + 1])) && text[at + 1] != '_')
+        {
+            // TinyXML reads a declaration's quoted values but anything else that is not an element
+            // (<!DOCTYPE, <?other) up to its first '>': only a plain declaration is accepted.
+            next = closes(at, at + 1, ">", "tag");
+            static const std::regex declaration(
+                R"(<\?[xX][mM][lL](\s+[A-Za-z_:][-A-Za-z0-9_.:]*\s*=\s*("[^"'<>\s]*"|'[^"'<>\s]*'))*\s*\?>)");
+            const std::string tag = text.substr(at, next - at);
+            static const std::regex declaration_start(R"(^<\?[xX][mM][lL])"); // TinyXML's test ignores case
+            if (std::regex_search(tag, declaration_start) && !std::regex_match(tag, declaration))
+                throw InputError(what + "the XML declaration at offset " + std::to_string(at) + " is malformed");
+        }
         else
         {
-            // A tag or declaration: quoted values skipped whole, up to the first '>' outside them.
+            // An element: quoted values skipped whole, up to the first '>' outside them.
             next = std::string::npos;
             for (std::size_t i = at + 1; i < text.size() && next == std::string::npos; ++i)
             {
