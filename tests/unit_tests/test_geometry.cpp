@@ -5,6 +5,7 @@
 #include "thin_feature_detection.h"
 #include "triangle_mesh_shape.h"
 #include "bodyfit_error.h"
+#include "surface_mesh_file.h"
 #include "triangle_tree.h"
 
 #include <Eigen/Geometry>
@@ -297,7 +298,7 @@ TEST(TriangleTree, RayHitsTheFirstTriangleAlongIt)
     EXPECT_EQ(tree.rayHitDistance(Vec3d(0.2, 0.1, 0.0), Vec3d(0, 0, 1), 2.0), 2.0);
 }
 
-TEST(SurfaceMeshFile, ReadsVtpThroughSimbody)
+TEST(SurfaceMeshFile, ReadsVtp)
 {
     const std::string path = std::string(BODYFIT_TEST_DATA_DIR) + "/cube.vtp";
     {
@@ -317,6 +318,79 @@ TEST(SurfaceMeshFile, ReadsVtpThroughSimbody)
     EXPECT_NEAR(cube->enclosedVolume(), 1.0, 1e-12);
     EXPECT_TRUE(cube->contains(Vecd(0.5, 0.5, 0.5)));
     EXPECT_NEAR(cube->signedDistance(Vecd(0.5, 0.5, 0.5)), -0.5, 1e-12);
+}
+
+namespace
+{
+/** The message readSurfaceMesh throws for a VTP file of the given text ("" if none). */
+std::string vtpError(const std::string &name, const std::string &text)
+{
+    const std::string path = std::string(BODYFIT_TEST_DATA_DIR) + "/" + name + ".vtp";
+    {
+        std::ofstream vtp(path, std::ios::binary);
+        vtp << text;
+    }
+    try
+    {
+        readSurfaceMesh(path);
+    }
+    catch (const InputError &error)
+    {
+        return error.what();
+    }
+    return "";
+}
+
+/** A one-triangle piece with the given points, connectivity and offsets. */
+std::string trianglePiece(const std::string &points, const std::string &connectivity, const std::string &offsets,
+                          const std::string &format = "ascii")
+{
+    return "<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\"><Points><DataArray type=\"Float64\" "
+           "NumberOfComponents=\"3\" format=\"" + format + "\">" + points +
+           "</DataArray></Points><Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">" +
+           connectivity + "</DataArray><DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">" + offsets +
+           "</DataArray></Polys></Piece>";
+}
+} // namespace
+
+TEST(SurfaceMeshFile, ReadsEveryPieceOfAVtpFile)
+{
+    const std::string path = std::string(BODYFIT_TEST_DATA_DIR) + "/two_pieces.vtp";
+    {
+        std::ofstream vtp(path);
+        vtp << "<?xml version=\"1.0\"?>\n<!-- two triangles --><VTKFile type='PolyData'><PolyData>"
+            << trianglePiece("0 0 0 1 0 0 0 1 0", "0 1 2", "3") << trianglePiece("0 0 1 1 0 1 0 1 1", "0 1 2", "3")
+            << "</PolyData></VTKFile>";
+    }
+    const SurfaceMesh mesh = readSurfaceMesh(path);
+    ASSERT_EQ(mesh.vertices.size(), 6u);
+    ASSERT_EQ(mesh.triangles.size(), 2u);
+    EXPECT_EQ(mesh.triangles[1], (std::array<int, 3>{3, 4, 5})); // the second piece's indices follow the first's
+    EXPECT_EQ(mesh.vertices[5], Vec3d(0, 1, 1));
+}
+
+TEST(SurfaceMeshFile, DamagedVtpFilesAreRefusedNamingTheProblem)
+{
+    const std::string head = "<VTKFile type=\"PolyData\"><PolyData>", tail = "</PolyData></VTKFile>";
+    const auto piece = [](const std::string &points, const std::string &connectivity, const std::string &offsets) {
+        return trianglePiece(points, connectivity, offsets);
+    };
+    const std::string good = piece("0 0 0 1 0 0 0 1 0", "0 1 2", "3");
+    EXPECT_EQ(vtpError("good", head + good + tail), "");
+    EXPECT_NE(vtpError("cut", head + "<Piece NumberOfPoints=\"3\"").find("never closes"), std::string::npos);
+    EXPECT_NE(vtpError("binary", head + trianglePiece("AAAA", "0 1 2", "3", "binary") + tail).find("ASCII"),
+              std::string::npos);
+    EXPECT_NE(vtpError("corner", head + piece("0 0 0 1 0 0 0 1 0", "0 1 7", "3") + tail).find("corner 7"),
+              std::string::npos);
+    EXPECT_NE(vtpError("offsets", head + piece("0 0 0 1 0 0 0 1 0", "0 1 2", "9") + tail).find("offsets"),
+              std::string::npos);
+    EXPECT_NE(vtpError("nan", head + piece("0 0 0 nan 0 0 0 1 0", "0 1 2", "3") + tail).find("NaN"), std::string::npos);
+    EXPECT_NE(vtpError("count", head + piece("0 0 0 1 0 0", "0 1 2", "3") + tail).find("NumberOfPoints"),
+              std::string::npos);
+    EXPECT_NE(vtpError("mismatch", head + good + "</Points>" + tail).find("matches no open element"), std::string::npos);
+    EXPECT_NE(vtpError("quote", head + "<Piece NumberOfPoints=\"3>" + tail).find("never closes"), std::string::npos);
+    EXPECT_NE(vtpError("nul", head + std::string(1, '\0') + good + tail).find("NUL"), std::string::npos);
+    EXPECT_NE(vtpError("image", "<VTKFile type=\"ImageData\"></VTKFile>").find("not PolyData"), std::string::npos);
 }
 
 TEST(LevelSet, IsInsideAPlateThinnerThanItsCellsWhoseNodesAreAllOutside)

@@ -1,5 +1,6 @@
 #include "surface_mesh_file.h"
 #include "bodyfit_error.h"
+#include "vtp_file.h"
 
 #include <Simbody.h>
 
@@ -9,7 +10,6 @@
 #include <fstream>
 #include <filesystem>
 #include <iterator>
-#include <regex>
 #include <string>
 
 namespace bodyfit
@@ -77,65 +77,6 @@ std::string formatByContent(const std::string &path, const std::string &extensio
     return extension;
 }
 
-/** Simbody's XML parser (TinyXML) aborts on an assertion, or reads past its buffer, when a file
- *  ends inside a tag, a quoted value, a comment or a CDATA section, or has a NUL byte; so every
- *  such construct must close before the end of the file before Simbody sees it. */
-void requireClosedXmlMarkup(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string what = "mesh file '" + path + "' is not a complete VTK XML file: ";
-    const auto nul = text.find('\0');
-    if (nul != std::string::npos)
-        throw InputError(what + "it has a NUL byte at offset " + std::to_string(nul) +
-                         " (bodyfit reads VTP files with ASCII data arrays)");
-    // The offset past `end`, searched from `from`, for a construct opened at `opened`.
-    const auto closes = [&](std::size_t opened, std::size_t from, const char *end, const char *construct) {
-        const auto at = text.find(end, from);
-        if (at == std::string::npos)
-            throw InputError(what + "a " + construct + " opened at offset " + std::to_string(opened) + " never closes");
-        return at + std::char_traits<char>::length(end);
-    };
-    std::size_t at = text.find('<');
-    while (at != std::string::npos)
-    {
-        std::size_t next;
-        if (text.compare(at, 4, "<!--") == 0)
-            next = closes(at, at + 4, "-->", "comment");
-        else if (text.compare(at, 9, "<![CDATA[") == 0)
-            next = closes(at, at + 9, "]]>", "CDATA section");
-        else if (at + 1 < text.size() && !std::isalpha(static_cast<unsigned char>(text[at + 1])) && text[at + 1] != '_')
-        {
-            // TinyXML reads a declaration's quoted values but anything else that is not an element
-            // (<!DOCTYPE, <?other) up to its first '>': only a plain declaration is accepted.
-            next = closes(at, at + 1, ">", "tag");
-            static const std::regex declaration(
-                R"(<\?[xX][mM][lL](\s+[A-Za-z_:][-A-Za-z0-9_.:]*\s*=\s*("[^"'<>\s]*"|'[^"'<>\s]*'))*\s*\?>)");
-            const std::string tag = text.substr(at, next - at);
-            static const std::regex declaration_start(R"(^<\?[xX][mM][lL])"); // TinyXML's test ignores case
-            if (std::regex_search(tag, declaration_start) && !std::regex_match(tag, declaration))
-                throw InputError(what + "the XML declaration at offset " + std::to_string(at) + " is malformed");
-        }
-        else
-        {
-            // An element: quoted values skipped whole, up to the first '>' outside them.
-            next = std::string::npos;
-            for (std::size_t i = at + 1; i < text.size() && next == std::string::npos; ++i)
-            {
-                if (text[i] == '"' || text[i] == '\'')
-                    i = closes(i, i + 1, text[i] == '"' ? "\"" : "'", "quoted value") - 1;
-                else if (text[i] == '<')
-                    throw InputError(what + "a tag opened at offset " + std::to_string(at) + " holds a '<'");
-                else if (text[i] == '>')
-                    next = i + 1;
-            }
-            if (next == std::string::npos)
-                throw InputError(what + "a tag opened at offset " + std::to_string(at) + " never closes");
-        }
-        at = text.find('<', next);
-    }
-}
-
 /** Simbody's OBJ reader quotes a vertex line it cannot parse in a message formatted into a fixed
  *  stack buffer, which a long line overflows (the program aborts); such lines are refused first. */
 void requireShortObjVertexLines(const std::string &path)
@@ -159,24 +100,16 @@ void requireShortObjVertexLines(const std::string &path)
     }
 }
 
-SurfaceMesh readThroughSimbody(const std::string &path, const std::string &format)
+SurfaceMesh readObjThroughSimbody(const std::string &path)
 {
     if (!std::filesystem::exists(path))
         throw InputError("mesh file '" + path + "' does not exist");
-    if (format == ".vtp")
-        requireClosedXmlMarkup(path);
-    else
-        requireShortObjVertexLines(path);
+    requireShortObjVertexLines(path);
     SimTK::PolygonalMesh polygons;
     try
     {
-        if (format == ".vtp")
-            polygons.loadVtpFile(path);
-        else
-        {
-            std::ifstream obj(path);
-            polygons.loadObjFile(obj);
-        }
+        std::ifstream obj(path);
+        polygons.loadObjFile(obj);
     }
     catch (const std::exception &e)
     {
@@ -217,8 +150,10 @@ SurfaceMesh readSurfaceMesh(const std::string &path)
         named == ".stl" || named == ".obj" || named == ".vtp" ? formatByContent(path, named) : named;
     if (extension == ".stl")
         return readStlFile(path);
-    if (extension == ".obj" || extension == ".vtp")
-        return readThroughSimbody(path, extension);
+    if (extension == ".obj")
+        return readObjThroughSimbody(path);
+    if (extension == ".vtp")
+        return readVtpFile(path);
     throw InputError("mesh file '" + path + "' has an unknown format '" + extension +
                      "': bodyfit reads .stl (ASCII or binary), .obj and .vtp");
 }

@@ -1,5 +1,5 @@
-// Reading a surface mesh from any format a user may bring: STL through bodyfit's own reader
-// (exact size checks and messages for truncated or corrupt files), OBJ and VTP through Simbody's
+// Reading a surface mesh from any format a user may bring: STL and VTP through bodyfit's own
+// readers (exact size checks and messages for truncated or corrupt files), OBJ through Simbody's
 // PolygonalMesh, polygons split into triangles.
 #pragma once
 
