@@ -4,6 +4,7 @@
 #pragma once
 
 #include "base_data_type.h"
+#include "cell_axis_gap.h"
 #include "mesh_iterators.h"
 
 #include <algorithm>
@@ -20,17 +21,6 @@ inline void forEachNeighbourCellRow(const Arrayi &cell, const Arrayi &number_of_
         for (int j = std::max(cell[1] - reach, 0); j <= std::min(cell[1] + reach, number_of_cells[1] - 1); ++j)
             f(linearCellIndex(Arrayi(i, j, k0), number_of_cells), linearCellIndex(Arrayi(i, j, k1), number_of_cells));
 }
-
-/** Gap along one axis, in cells, between coordinate u (in cell units from the mesh's origin) and
- *  cell c of n; the first and last cells reach to infinity, as they hold the points beyond. */
-inline Real gapToCell(Real u, int c, int n)
-{
-    const Real below = c > 0 ? Real(c) - u : Real(0), above = c < n - 1 ? u - Real(c + 1) : Real(0);
-    return std::max(std::max(below, above), Real(0));
-}
-
-/** The cell of coordinate u along an axis of n cells, points beyond going to the end cells. */
-inline int clampedCell(Real u, int n) { return u >= 0.0 ? (u < Real(n - 1) ? static_cast<int>(u) : n - 1) : 0; }
 
 /** The rows of forEachNeighbourCellRow cut to the cells that a ball of `radius` cells around
  *  the point at u (cell units) reaches: the same cells in the same order, less those that hold
