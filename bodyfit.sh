@@ -69,9 +69,9 @@ sanitize() {
       cmake --build "$SANITIZE_DIR" --parallel "$(nproc)" --target bodyfit_sanitize_stage; } >>"$log" 2>&1 ||
         fail "the build failed"
     echo "bodyfit.sh: sanitize: built in $((SECONDS - started)) s" >>"$log"
-    # Unit tests left out: the thirteen longest, each a numerical run of 30 s to 4 min under the
-    # sanitizers (relaxation, level sets at sharp features, mesh repair, the missing-neighbour integral
-    # on refined grids); the shorter tests of the same suites run the same code.
+    # Unit tests left out: the thirteen longest numerical runs (relaxation, level sets at sharp
+    # features, mesh repair, the missing-neighbour integral on refined grids), which the sanitizers
+    # slow past the stage's time; the shorter tests of the same suites run the same code.
     local slow=MissingNeighbourIntegral.MatchesTheOutsideIntegralAtEdgesCornersAndInThinPlates
     slow+=:MissingNeighbourIntegral.FollowsTheInsideOfABeamTurnedToTheNodes
     slow+=:MissingNeighbourIntegral.IsThePlaneIntegralOnAFlatFace

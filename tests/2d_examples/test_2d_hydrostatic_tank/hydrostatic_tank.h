@@ -15,7 +15,6 @@
 #include "fluid_probe.h"
 #include "fluid_time_stepper.h"
 #include "lattice_gradient_consistency.h"
-#include "mesh_iterators.h"
 #include "multi_body_relaxation.h"
 #include "rigid_solid.h"
 
