@@ -7,7 +7,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# No errno from sqrt and the like: nothing reads it, and keeping it forces a library call path
+# into every neighbour loop, which then holds its sums in memory instead of registers.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
 
 option(BODYFIT_BUILD_TESTS "Build the unit tests and case regression tests" ON)
 option(BODYFIT_BUILD_BENCH "Build the benchmarks in bench/" ON)

@@ -122,24 +122,18 @@ Timing relaxSphere(const std::shared_ptr<TriangleMeshShape> &mesh, int resolutio
     RelaxationOptions options;
     options.neighbour_skin = skin;
     RelaxationStep relaxation(inner, options);
-    DiagnosticsHistory history;
+    RelaxationSchedule schedule;
+    schedule.steps = steps;
+    schedule.measure_every = print_every > 0 ? print_every : std::max(steps, 1);
+    schedule.sort_every = sort_every;
+    RelaxationObserver silent;
     timer.lap();
-    history.add(measureRelaxation(inner, 0, 0.0));
-    timing.diagnostics_seconds += timer.lap();
-    for (int step = 1; step <= steps; ++step)
-    {
-        if (sort_every > 0 && (step - 1) % sort_every == 0)
-            sortParticlesAlongMortonCurve(body);
-        relaxation.exec();
-        timing.relaxation_seconds += timer.lap();
-        if (print_every > 0 && (step % print_every == 0 || step == steps))
-        {
-            history.add(measureRelaxation(inner, step, relaxation.lastTimeStep()));
-            timing.diagnostics_seconds += timer.lap();
-        }
-    }
+    const RelaxationResult result = relaxToEquilibrium(relaxation, inner, schedule, silent);
+    timing.diagnostics_seconds = result.measure_seconds;
+    timing.relaxation_seconds = timer.lap() - result.measure_seconds;
+    const DiagnosticsHistory &history = result.history;
     timing.particles = body.particles().size();
-    timing.end = print_every > 0 ? history.rows().back() : measureRelaxation(inner, steps, relaxation.lastTimeStep());
+    timing.end = history.rows().back();
     timer.lap();
     writeRelaxationOutput(body, history, "bench_sphere");
     timing.output_seconds = timer.lap();

@@ -140,29 +140,13 @@ RunEstimate estimateRun(const MeshFacts &mesh, double dx, int refinement)
     estimate.lattice_cells = latticeCellsInBox(mesh.box, dx);
     estimate.particle_bytes = estimate.expected_particles * estimated_bytes_per_particle;
 
-    // The level set as LevelSet builds it: a flag per block of block_size^d nodes over the box grown
-    // by the band, and phi, gradient and a flag at every node of the blocks within the band.
-    const double spacing = dx / refinement, band = 4.0 * dx;
-    const double block_length = LevelSet::block_size * spacing;
-    const double half_diagonal = 0.5 * block_length * std::sqrt(double(Dimensions));
-    const double margin = band + 2.0 * spacing;
-    double total_blocks = 1.0, nodes_per_block = 1.0;
-    for (int d = 0; d < Dimensions; ++d)
-    {
-        total_blocks *= (mesh.box.size()[d] + 2.0 * margin) / block_length + 2.0;
-        nodes_per_block *= LevelSet::block_size;
-    }
-    const double shell_thickness = 2.0 * (band + half_diagonal) + block_length;
-    const double band_blocks =
-        std::min(total_blocks, mesh.surface_area * shell_thickness / std::pow(block_length, Dimensions));
-    // And the missing-neighbour integral: a vector per node of the band blocks within a cut-off
-    // (2.1 dx) of the surface, on its inside.
-    const double integral_shell = 2.1 * dx + 2.0 * half_diagonal + block_length;
-    const double integral_blocks =
-        std::min(band_blocks, mesh.surface_area * integral_shell / std::pow(block_length, Dimensions));
-    estimate.level_set_bytes = total_blocks * (sizeof(int) + 1.0) +
-                               band_blocks * (nodes_per_block * LevelSet::bytes_per_node + sizeof(std::size_t) + sizeof(long)) +
-                               integral_blocks * nodes_per_block * sizeof(LevelSet::StoredVector);
+    // The level set as LevelSetShape builds it, and the relaxation's missing-neighbour integral on it.
+    const Real spacing = dx / refinement, band = LevelSetShape::default_band_in_dx * dx;
+    const double band_blocks = LevelSet::estimatedBandBlocks(mesh.box, mesh.surface_area, spacing, band);
+    estimate.level_set_bytes =
+        LevelSet::estimatedMemoryBytes(mesh.box, mesh.surface_area, spacing, band) +
+        MissingNeighbourIntegral::estimatedMemoryBytes(band_blocks, mesh.surface_area, spacing,
+                                                       WendlandC2Kernel(WendlandC2Kernel::default_h_ratio * dx).cutoffRadius());
     if (!std::isfinite(estimate.level_set_bytes)) // a box or dx beyond double range: no machine has that memory
         estimate.level_set_bytes = std::numeric_limits<double>::infinity();
     return estimate;

@@ -1,10 +1,12 @@
 // A body of parts far apart holds the particles of its parts, not of the box around them: the
 // memory check counts the lattice cells of each part's box. The level set's block index does cover
-// the whole box, and says so when that does not fit.
+// the whole box, and says so when that does not fit; its estimate before the build matches it.
+#include "ball_shape.h"
 #include "bodyfit_error.h"
 #include "composite_shape.h"
 #include "level_set_shape.h"
 #include "memory_estimate.h"
+#include "missing_neighbour_integral.h"
 #include "triangle_mesh_shape.h"
 
 #include <gtest/gtest.h>
@@ -62,4 +64,25 @@ TEST(PartMemoryEstimate, TheLevelSetsBlockIndexOverTheWholeBoxIsNamedWhenItDoesN
         EXPECT_NE(message.find("block index"), std::string::npos) << message;
         EXPECT_NE(message.find("whole bounding box"), std::string::npos) << message;
     }
+}
+
+TEST(PartMemoryEstimate, LevelSetEstimateMatchesTheLevelSetBuilt)
+{
+    // The estimate the bodyfit command checks memory with, before anything is built, against the
+    // level set and missing-neighbour integral of a ball 20 dx in radius. The estimates count
+    // the blocks of a shell around the surface: off by the blocks' quantisation, and by the
+    // curvature of a shell 3/4 of the radius thick (its volume is 5 % over area times thickness).
+    const Real radius = 1.0, dx = 0.05, band = LevelSetShape::default_band_in_dx * dx;
+    auto ball = std::make_shared<BallShape>("ball", Vecd::Zero(), radius);
+    const LevelSet level_set(*ball, dx, band);
+    const WendlandC2Kernel kernel(WendlandC2Kernel::default_h_ratio * dx);
+    const MissingNeighbourIntegral integral(level_set, kernel, dx);
+    const Real area = 4.0 * M_PI * radius * radius;
+    const BoundingBox box = ball->boundingBox();
+    const double band_blocks = LevelSet::estimatedBandBlocks(box, area, dx, band);
+    EXPECT_NEAR(band_blocks / level_set.numberOfBandBlocks(), 1.0, 0.15);
+    EXPECT_NEAR(LevelSet::estimatedMemoryBytes(box, area, dx, band) / level_set.memoryBytes(), 1.0, 0.15);
+    EXPECT_NEAR(MissingNeighbourIntegral::estimatedMemoryBytes(band_blocks, area, dx, kernel.cutoffRadius()) /
+                    integral.memoryBytes(),
+                1.0, 0.15);
 }

@@ -48,19 +48,19 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width, bool edges
     const Real block_length = block_size * spacing;
     const Real block_half_diagonal = 0.5 * block_length * std::sqrt(Real(Dimensions));
     far_value_ = band_width; // nodes beyond the band are clamped to it as well
-    const Real margin = band_width + 2.0 * spacing;
-    origin_ = box.lower.array() - margin;
-    const Vecd extent = box.size().array() + 2.0 * margin;
-    const Vecd blocks_real = extent / block_length;
-    const double total_blocks_estimate = (blocks_real.array() + 2.0).prod();
+    origin_ = box.lower.array() - margin(spacing, band_width);
+    const auto blocks = blocksPerAxis(box, spacing, band_width);
     // The block index covers the whole bounding box, the space between parts far apart too: that
     // is what this needs (a sparse index of the band blocks would not).
-    requireMemory(total_blocks_estimate * (sizeof(int) + 1.0),
+    requireMemory(blocks.prod() * index_bytes_per_block,
                   "the level set of '" + shape.name() + "' at spacing " + shortLength(spacing) +
                       " (its block index: a flag per block of " + std::to_string(block_size) +
                       "^d nodes over the whole bounding box, the space between separate parts included)");
+    if ((blocks * block_size >= double(std::numeric_limits<int>::max())).any())
+        throw InputError("the level set of '" + shape.name() + "' at spacing " + shortLength(spacing) +
+                         " would need more nodes along an axis than an index holds: a larger dx, or a smaller body");
     for (int d = 0; d < Dimensions; ++d)
-        number_of_blocks_[d] = static_cast<int>(std::ceil(blocks_real[d])) + 1;
+        number_of_blocks_[d] = static_cast<int>(blocks[d]);
 
     // Which blocks the surface passes near: one exact distance at each block centre.
     const std::size_t total_blocks = numberOfCells(number_of_blocks_);
@@ -217,18 +217,52 @@ bool LevelSet::stencil(const Vecd &point, Stencil &stencil) const
         return false;
     }
     bool beside_middle = false;
-    for (int corner = 0; corner < Stencil::corners; ++corner)
+    const Arrayi block = cell / block_size, local = cell - block * block_size;
+    const int state = block_state_[linearCellIndex(block, number_of_blocks_)];
+    if ((local < block_size - 1).all() && state < 0)
     {
-        Arrayi node;
-        stencil.weight[corner] = cornerNode(cell, stencil.fraction, corner, node);
-        const long slot = nodeSlot(node, stencil.phi[corner]);
-        stencil.slot[corner] = slot;
-        if (slot >= 0)
+        // A cell within one block far from the surface: no node of it is stored.
+        const Real far_phi = state == far_inside ? -far_value_ : far_value_;
+        for (int corner = 0; corner < Stencil::corners; ++corner)
         {
+            Arrayi node;
+            stencil.weight[corner] = cornerNode(cell, stencil.fraction, corner, node);
+            stencil.slot[corner] = -1;
+            stencil.phi[corner] = far_phi;
+        }
+    }
+    else if ((local < block_size - 1).all())
+    {
+        // Most cells lie within one stored block: the corners' slots are the lower one's plus a
+        // fixed offset each, with no block to look up per corner.
+        const long lower = static_cast<long>(state) * nodes_per_block +
+                           static_cast<long>(linearCellIndex(local, Arrayi::Constant(block_size)));
+        for (int corner = 0; corner < Stencil::corners; ++corner)
+        {
+            Arrayi node;
+            stencil.weight[corner] = cornerNode(cell, stencil.fraction, corner, node);
+            long offset = 0;
+            for (int d = 0; d < Dimensions; ++d)
+                offset = offset * block_size + ((corner >> d) & 1);
+            const long slot = lower + offset;
+            stencil.slot[corner] = slot;
             stencil.phi[corner] = storedSignedDistance(slot);
             beside_middle = beside_middle || beside_middle_[slot];
         }
     }
+    else
+        for (int corner = 0; corner < Stencil::corners; ++corner)
+        {
+            Arrayi node;
+            stencil.weight[corner] = cornerNode(cell, stencil.fraction, corner, node);
+            const long slot = nodeSlot(node, stencil.phi[corner]);
+            stencil.slot[corner] = slot;
+            if (slot >= 0)
+            {
+                stencil.phi[corner] = storedSignedDistance(slot);
+                beside_middle = beside_middle || beside_middle_[slot];
+            }
+        }
     stencil.across_middle = false;
     if (beside_middle)
         for (int c = 0; c < Stencil::corners && !stencil.across_middle; ++c)
@@ -416,6 +450,31 @@ Real LevelSet::distanceToOppositeSurface(const Vecd &point, const Vecd &normal, 
         previous = phi;
     }
     return max_distance;
+}
+
+Eigen::Array<double, Dimensions, 1> LevelSet::blocksPerAxis(const BoundingBox &box, Real spacing, Real band_width)
+{
+    const Eigen::Array<double, Dimensions, 1> extent = box.size().array() + 2.0 * margin(spacing, band_width);
+    return (extent / (block_size * spacing)).ceil() + 1.0;
+}
+
+double LevelSet::estimatedBandBlocks(const BoundingBox &box, Real surface_area, Real spacing, Real band_width)
+{
+    // A block is in the band when its centre lies within the band plus its half-diagonal of the
+    // surface: as many blocks as centres fit in a shell that thick on either side.
+    const double block_length = block_size * spacing;
+    const double half_diagonal = 0.5 * block_length * std::sqrt(double(Dimensions));
+    const double shell_thickness = 2.0 * (band_width + half_diagonal);
+    return std::min(blocksPerAxis(box, spacing, band_width).prod(),
+                    surface_area * shell_thickness / std::pow(block_length, Dimensions));
+}
+
+double LevelSet::estimatedMemoryBytes(const BoundingBox &box, Real surface_area, Real spacing, Real band_width)
+{
+    const double bytes = blocksPerAxis(box, spacing, band_width).prod() * index_bytes_per_block +
+                         estimatedBandBlocks(box, surface_area, spacing, band_width) *
+                             (nodes_per_block * bytes_per_node + sizeof(std::size_t));
+    return std::isfinite(bytes) ? bytes : std::numeric_limits<double>::infinity();
 }
 
 std::size_t LevelSet::memoryBytes() const

@@ -74,6 +74,13 @@ class LevelSet
     std::size_t numberOfBlocks() const { return block_state_.size(); }
     std::size_t numberOfBandBlocks() const { return phi_.size() / nodes_per_block; }
     std::size_t memoryBytes() const;
+    /** Before building one: the memory of a level set of a surface of this area (in 2-D, this
+     *  length) in this box, as the constructor lays it out (the block index over the whole box,
+     *  data for the blocks within the band), with the band blocks estimated as the surface times
+     *  the band's thickness. No overflow for any finite box. */
+    static double estimatedMemoryBytes(const BoundingBox &box, Real surface_area, Real spacing, Real band_width);
+    /** The band blocks of that estimate. */
+    static double estimatedBandBlocks(const BoundingBox &box, Real surface_area, Real spacing, Real band_width);
 
     // Fields of one value per stored node, kept by other classes (see MissingNeighbourIntegral).
     std::size_t numberOfStoredNodes() const { return phi_.size(); }
@@ -105,6 +112,10 @@ class LevelSet
     Real storedSignedDistance(std::size_t slot) const { return Real(phi_[slot]) * storage_unit_; }
 
   private:
+    /** The index's state, and a flag while the band is found. */
+    static constexpr double index_bytes_per_block = sizeof(int) + 1.0;
+    /** The nodes reach this far beyond the shape's box: the band and two nodes. */
+    static Real margin(Real spacing, Real band_width) { return band_width + 2.0 * spacing; }
     static constexpr int far_outside = -1;
     static constexpr int far_inside = -2;
 
@@ -116,6 +127,8 @@ class LevelSet
     /** The cell holding a point and the point's fractions across it; false outside the mesh. */
     bool locateCell(const Vecd &point, Arrayi &cell, Vecd &weight) const;
     Arrayi blockIndex(std::size_t linear) const;
+    /** Blocks per axis over a shape's box as the constructor lays them, in double. */
+    static Eigen::Array<double, Dimensions, 1> blocksPerAxis(const BoundingBox &box, Real spacing, Real band_width);
 
     Vecd origin_;
     Real spacing_;

@@ -16,9 +16,11 @@ class LevelSetShape : public Shape
      *  edges and corners phi is the exact shape's distance for points outside the body and less
      *  than exact_reach_in_dx * dx inside it, where bounding and the diagnostics look (see
      *  LevelSet::useExactDistanceWhereSharp()); 0 leaves phi interpolated everywhere. */
-    LevelSetShape(std::shared_ptr<const Shape> shape, Real dx, int refinement = 1, Real band_in_dx = 4.0,
+    LevelSetShape(std::shared_ptr<const Shape> shape, Real dx, int refinement = 1, Real band_in_dx = default_band_in_dx,
                   Real exact_reach_in_dx = default_exact_reach_in_dx);
 
+    /** Wide enough for the kernel's cut-off (2.1 dx) and the missing-neighbour integral's reach. */
+    static constexpr Real default_band_in_dx = 4.0;
     /** Bounding puts the surface layer at -dx/2 and steps particles at most dx/20 a step; the
      *  diagnostics' layer reaches -dx. */
     static constexpr Real default_exact_reach_in_dx = 0.75;

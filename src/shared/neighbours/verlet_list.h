@@ -27,6 +27,9 @@ class VerletList
      *  or some particle moved more than half the skin since. */
     bool needsRebuild(const std::vector<Vecd> &positions) const;
 
+    /** Makes the next needsRebuild true: the particles were reordered, so indices changed. */
+    void invalidate() { positions_at_build_.clear(); }
+
     /** Calls f(j, r_i - r_j, |r_i - r_j|) for every particle j != i now within the cut-off. */
     template <typename Function>
     void forEachNeighbor(std::size_t i, const Function &f) const

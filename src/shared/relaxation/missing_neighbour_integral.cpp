@@ -42,6 +42,22 @@ MissingNeighbourIntegral::MissingNeighbourIntegral(const LevelSet &level_set, co
     computeCorrection(kernel, dx);
 }
 
+double MissingNeighbourIntegral::estimatedMemoryBytes(double band_blocks, Real surface_area, Real level_set_spacing,
+                                                      Real cutoff)
+{
+    // Data in the blocks with a node from a cut-off and a node diagonal inside the surface to a
+    // node diagonal outside it (see computeCorrection): a shell that thick, widened by a block's
+    // nodes seen along the normal, (block_size - 1) spacings times 1.5 (the mean over directions
+    // of |n|_1 in 3-D, 4/pi in 2-D).
+    const double node_diagonal = level_set_spacing * std::sqrt(double(Dimensions));
+    const double block_length = LevelSet::block_size * level_set_spacing;
+    const double mean_width = (Dimensions == 3 ? 1.5 : 4.0 / M_PI) * (LevelSet::block_size - 1) * level_set_spacing;
+    const double shell_thickness = cutoff + 2.0 * node_diagonal + mean_width;
+    const double blocks_with_data =
+        std::min(band_blocks, surface_area * shell_thickness / std::pow(block_length, Dimensions));
+    return band_blocks * sizeof(long) + blocks_with_data * nodes_per_block * sizeof(LevelSet::StoredVector);
+}
+
 Real MissingNeighbourIntegral::planeIntegral(Real phi) const
 {
     const Real x = std::min(std::abs(phi) / cutoff_, 1.0) * plane_integral_samples;

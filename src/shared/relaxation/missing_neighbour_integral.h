@@ -58,6 +58,9 @@ class MissingNeighbourIntegral
     Real planeIntegral(Real phi) const;
     /** Spacing of the quadrature grid. */
     Real quadratureSpacing() const { return quadrature_spacing_; }
+    /** Before building one: its memory on a level set of `band_blocks` stored blocks (see
+     *  LevelSet::estimatedBandBlocks) around a surface of this area, with this kernel cut-off. */
+    static double estimatedMemoryBytes(double band_blocks, Real surface_area, Real level_set_spacing, Real cutoff);
     std::size_t memoryBytes() const
     {
         return correction_.capacity() * sizeof(LevelSet::StoredVector) + block_data_.capacity() * sizeof(long);

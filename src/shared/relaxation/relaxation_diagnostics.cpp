@@ -19,7 +19,6 @@ struct Accumulator
     double surface_distance = 0, surface_distance_exact = 0, residual_interior = 0, residual_surface = 0;
     double spacing = 0, spacing_squared = 0, spacing_min = std::numeric_limits<double>::max();
     double with_neighbour = 0; // the particles a spacing is measured for
-    double kinetic_energy = 0, max_acceleration_squared = 0;
     std::size_t surface = 0, interior = 0, outside = 0, surface_exact = 0, outside_exact = 0;
 
     void merge(const Accumulator &o)
@@ -34,8 +33,6 @@ struct Accumulator
         with_neighbour += o.with_neighbour;
         spacing_squared += o.spacing_squared;
         spacing_min = std::min(spacing_min, o.spacing_min);
-        kinetic_energy += o.kinetic_energy;
-        max_acceleration_squared = std::max(max_acceleration_squared, o.max_acceleration_squared);
         surface += o.surface;
         interior += o.interior;
         outside += o.outside;
@@ -43,16 +40,52 @@ struct Accumulator
 };
 } // namespace
 
+LastStepMotion measureLastStepMotion(const BaseParticles &particles, Real last_time_step)
+{
+    if (!particles.hasVariable<Vecd>("Acceleration"))
+        return {};
+    const auto &acceleration = particles.getVariable<Vecd>("Acceleration");
+    const auto &volumes = particles.volumes();
+    using Sums = std::pair<double, double>; // max |a|^2, kinetic energy
+    const Sums sums = tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<std::size_t>(0, particles.size(), 1024), Sums(0.0, 0.0),
+        [&](const tbb::blocked_range<std::size_t> &range, Sums sum) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i)
+            {
+                const double a2 = acceleration[i].squaredNorm();
+                sum.first = std::max(sum.first, a2);
+                sum.second += 0.5 * volumes[i] * 0.25 * a2 * last_time_step * last_time_step;
+            }
+            return sum;
+        },
+        [](const Sums &a, const Sums &b) { return Sums(std::max(a.first, b.first), a.second + b.second); });
+    return {std::sqrt(sums.first), sums.second};
+}
+
 RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real last_time_step)
+{
+    BaseParticles &particles = inner.body().particles();
+    const LastStepMotion motion = measureLastStepMotion(particles, last_time_step);
+    // The kernel sums of Eq. 4 alone, without moving anything: the Acceleration the sweep writes
+    // is put back, so that a step in progress still moves by its own.
+    InteractionDynamics<RelaxationAcceleration> sweep(inner, false, CloseRangeRepulsion::off());
+    ParticleVariable<Vecd> &acceleration = particles.getVariable<Vecd>("Acceleration");
+    const ParticleVariable<Vecd> last_acceleration = acceleration;
+    inner.update();
+    sweep.exec();
+    acceleration = last_acceleration;
+    return measureSweptConfiguration(inner, nullptr, step, motion);
+}
+
+RelaxationDiagnostics measureSweptConfiguration(InnerRelation &inner, const VerletList *pairs, int step,
+                                                const LastStepMotion &motion)
 {
     SPHBody &body = inner.body();
     BaseParticles &particles = body.particles();
     const auto &positions = particles.positions();
-    const auto &volumes = particles.volumes();
-    const auto &acceleration = particles.registerVariable<Vecd>("Acceleration", Vecd::Zero());
-    auto &phi = particles.registerVariable<Real>("Phi", 0.0);
-    auto &normal = particles.registerVariable<Vecd>("Normal", Vecd::Zero());
-    const WendlandC2Kernel &kernel = body.kernel();
+    const auto &kernel_gradient_sum = particles.getVariable<Vecd>("KernelGradientSum");
+    const auto &phi = particles.getVariable<Real>("Phi");
+    const auto &normal = particles.getVariable<Vecd>("Normal");
     const LevelSet &level_set = body.shape().levelSet();
     const Shape &exact_shape = body.shape().exactShape();
     const Real dx = body.dx();
@@ -62,23 +95,29 @@ RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real las
     // +-reach, which still puts a particle outside the layer on the right side, and the
     // shorter the reach, the fewer triangles the query looks at.
     const Real exact_band = -2.0 * dx, exact_reach = 1.1 * dx;
-    const Real interior_phi = -2.0 * kernel.smoothingLength();
+    const Real interior_phi = -2.0 * body.kernel().smoothingLength();
+    const Real cutoff_squared = body.kernel().cutoffRadius() * body.kernel().cutoffRadius();
 
-    inner.update();
     const Accumulator total = tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, particles.size(), 1024), Accumulator(),
         [&](const tbb::blocked_range<std::size_t> &range, Accumulator sum) {
             for (std::size_t i = range.begin(); i != range.end(); ++i)
             {
-                level_set.probe(positions[i], phi[i], normal[i]);
-                Vecd gradient_sum = Vecd::Zero();
                 Real nearest = std::numeric_limits<Real>::max();
-                inner.forEachNeighbor(i, [&](std::size_t j, const Vecd &displacement, Real distance) {
-                    nearest = std::min(nearest, distance);
-                    if (distance > 0.0)
-                        gradient_sum += (volumes[j] * kernel.dW(distance) / distance) * displacement;
-                });
-                const double residual = gradient_sum.norm() * dx;
+                if (pairs)
+                {
+                    // The nearest candidate, if within the cut-off, is the nearest neighbour.
+                    Real nearest_squared = cutoff_squared;
+                    for (const std::uint32_t *k = pairs->firstCandidate(i); k != pairs->lastCandidate(i); ++k)
+                        nearest_squared = std::min(nearest_squared, (positions[i] - positions[*k]).squaredNorm());
+                    if (nearest_squared < cutoff_squared)
+                        nearest = std::sqrt(nearest_squared);
+                }
+                else
+                    inner.forEachNeighbor(i, [&](std::size_t, const Vecd &, Real distance) {
+                        nearest = std::min(nearest, distance);
+                    });
+                const double residual = kernel_gradient_sum[i].norm() * dx;
                 // The depth bounding aims at: dx/2, or the middle of a part thinner than dx.
                 Real target_depth = -1.0; // computed once, if needed
                 const auto target = [&] {
@@ -120,9 +159,6 @@ RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real las
                     sum.spacing_squared += spacing * spacing;
                     sum.spacing_min = std::min(sum.spacing_min, spacing);
                 }
-                const double a2 = acceleration[i].squaredNorm();
-                sum.max_acceleration_squared = std::max(sum.max_acceleration_squared, a2);
-                sum.kinetic_energy += 0.5 * volumes[i] * 0.25 * a2 * last_time_step * last_time_step;
             }
             return sum;
         },
@@ -137,8 +173,8 @@ RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real las
     d.surface_particles = total.surface;
     d.interior_particles = total.interior;
     d.surface_distance = total.surface ? total.surface_distance / total.surface : 0.0;
-    d.kinetic_energy = total.kinetic_energy;
-    d.max_acceleration = std::sqrt(total.max_acceleration_squared);
+    d.kinetic_energy = motion.kinetic_energy;
+    d.max_acceleration = motion.max_acceleration;
     d.residual_interior = total.interior ? total.residual_interior / total.interior : 0.0;
     d.residual_surface = total.surface ? total.residual_surface / total.surface : 0.0;
     const double m = total.with_neighbour;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "inner_relation.h"
+#include "verlet_list.h"
 
 #include <string>
 #include <vector>
@@ -43,8 +44,26 @@ struct RelaxationDiagnostics
     std::string tableRow() const;
 };
 
-/** Measures the body's current configuration. Rebuilds the neighbour list of the relation, and
- *  leaves Phi and Normal of the current positions in the particles for output. */
+/** How the last step moved the particles, from the Acceleration they hold: max |a| and the
+ *  kinetic energy sum m |v|^2 / 2 with v = a dt / 2. Taken before a sweep overwrites it. */
+struct LastStepMotion
+{
+    double max_acceleration = 0;
+    double kinetic_energy = 0;
+};
+LastStepMotion measureLastStepMotion(const BaseParticles &particles, Real last_time_step);
+
+/** Measures the configuration a relaxation sweep has just seen (RelaxationStep's
+ *  updateConfiguration and computeAcceleration at the current positions): its KernelGradientSum,
+ *  Phi and Normal, and the neighbours of `pairs` (null: of inner's cell list, which must be
+ *  current). The relaxation loop measures so, and its next step uses the same sweep. */
+RelaxationDiagnostics measureSweptConfiguration(InnerRelation &inner, const VerletList *pairs, int step,
+                                                const LastStepMotion &motion);
+
+/** Measures the body's current configuration on its own: rebuilds the relation's cell list and
+ *  sweeps the kernel sums (overwriting the particles' KernelGradientSum, Phi and Normal, which
+ *  it leaves at the current positions for output); max |a| and the kinetic energy are the last
+ *  step's. */
 RelaxationDiagnostics measureRelaxation(InnerRelation &inner, int step, Real last_time_step);
 
 /** Diagnostics rows collected during a run, written as one CSV file. */

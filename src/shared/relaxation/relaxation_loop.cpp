@@ -1,5 +1,7 @@
 #include "relaxation_loop.h"
 #include "bodyfit_error.h"
+#include "particle_sorting.h"
+#include "timer.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -61,25 +63,51 @@ void RelaxationTablePrinter::finished(bool converged, int steps_run)
 RelaxationResult relaxToEquilibrium(RelaxationStep &relaxation, InnerRelation &inner,
                                     const RelaxationSchedule &schedule, RelaxationObserver &observer)
 {
-    if (schedule.steps < 0 || schedule.measure_every < 1 || !(schedule.tolerance >= 0.0))
-        throw InputError("relaxation schedule: steps must be >= 0, measure_every >= 1 and the tolerance >= 0");
+    if (schedule.steps < 0 || schedule.measure_every < 1 || schedule.sort_every < 0 || !(schedule.tolerance >= 0.0))
+        throw InputError("relaxation schedule: steps must be >= 0, measure_every >= 1, sort_every >= 0 and the "
+                         "tolerance >= 0");
     RelaxationResult result;
     DiagnosticsHistory &history = result.history;
-    history.add(measureRelaxation(inner, 0, 0.0));
-    requireInteriorForTolerance(inner.body(), history.rows().back(), schedule.tolerance);
+    SPHBody &body = inner.body();
+    bool swept = false; // the step's neighbours, kernel sums and phi are those of the current positions
+    const auto measure = [&](int step, Real last_time_step) {
+        const LastStepMotion motion = measureLastStepMotion(body.particles(), last_time_step);
+        relaxation.updateConfiguration();
+        relaxation.computeAcceleration();
+        swept = true;
+        Timer timer;
+        history.add(measureSweptConfiguration(inner, relaxation.neighbourList(), step, motion));
+        result.measure_seconds += timer.lap();
+    };
+    measure(0, 0.0);
+    requireInteriorForTolerance(body, history.rows().back(), schedule.tolerance);
     observer.started(history);
     result.converged = measuredConverged(history.rows().back(), schedule.tolerance);
-    const ParticleVariable<Real> &phi = inner.body().particles().getVariable<Real>("Phi");
+    const ParticleVariable<Real> &phi = body.particles().getVariable<Real>("Phi");
     for (int step = 1; step <= schedule.steps && !result.converged; ++step)
     {
-        relaxation.exec();
+        if (schedule.sort_every > 0 && (step - 1) % schedule.sort_every == 0)
+        {
+            Timer timer;
+            sortParticlesAlongMortonCurve(body);
+            relaxation.particlesReordered();
+            swept = false;
+            result.sort_seconds += timer.lap();
+        }
+        if (!swept)
+        {
+            relaxation.updateConfiguration();
+            relaxation.computeAcceleration();
+        }
+        relaxation.moveAndBound();
+        swept = false;
         result.steps_run = step;
         const Real residual = relaxation.interiorResidual();
         // A candidate by the step's own sweep (cheap); a measurement confirms it.
         const bool candidate = schedule.tolerance > 0.0 && residual < schedule.tolerance && noneOutside(phi);
         const bool measured = step % schedule.measure_every == 0 || step == schedule.steps || candidate;
         if (measured)
-            history.add(measureRelaxation(inner, step, relaxation.lastTimeStep()));
+            measure(step, relaxation.lastTimeStep());
         result.converged = candidate && measuredConverged(history.rows().back(), schedule.tolerance);
         observer.stepDone(step, residual, history, measured);
     }

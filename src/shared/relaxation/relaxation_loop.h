@@ -18,6 +18,7 @@ struct RelaxationSchedule
     int steps = 100;        // at most
     Real tolerance = 0.0;   // stop once the interior residual is below this and no particle is outside (0: never)
     int measure_every = 10; // diagnostics every this many steps (and at the last step)
+    int sort_every = 0;     // sort the particles along a Morton curve every this many steps (0: never)
 };
 
 /** Told about every step; calls come from the thread that runs the loop. */
@@ -54,9 +55,13 @@ struct RelaxationResult
     DiagnosticsHistory history; // the start, every measure_every steps, the end
     int steps_run = 0;
     bool converged = false; // the interior residual below the tolerance and no particle outside
+    double measure_seconds = 0; // in the diagnostics, less the sweeps the steps after them used
+    double sort_seconds = 0;
 };
 
-/** Relaxes inner's body with the given step. A positive tolerance on a body without interior
+/** Relaxes inner's body with the given step. Each measurement sweeps the current configuration
+ *  (RelaxationStep::computeAcceleration) and the next step moves by that sweep, so measuring
+ *  costs no second kernel sum. A positive tolerance on a body without interior
  *  particles (parts all thinner than about 4 dx) throws InputError: its residual measures nothing.
  *  Convergence is judged by the level set at the step's own positions, then confirmed by a
  *  measurement; a caller that knows an exact shape checks it against that too. */

@@ -49,6 +49,13 @@ class RelaxationStep
     void computeAcceleration();
     /** Moves the particles, bounds them by the surface and now and then removes close pairs. */
     void moveAndBound();
+    /** The particles were reordered (sorted): the neighbour list is rebuilt by the next step. */
+    void particlesReordered()
+    {
+        if (pairs_)
+            pairs_->invalidate();
+        phi_before_move_ = false;
+    }
     /** See RelaxationAcceleration::setContact. */
     void setContact(ContactRelation &contact) { acceleration_.setContact(contact); }
     /** Mean interior consistency residual of the configuration the last step started from. */
