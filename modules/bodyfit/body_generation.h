@@ -128,6 +128,7 @@ void forEachDiagnostic(const bodyfit::RelaxationDiagnostics &d, Function &&f)
     f("kinetic_energy", d.kinetic_energy);
     f("particles_outside_level_set", std::uint64_t(d.particles_outside));
     f("particles_outside_exact", std::uint64_t(d.particles_outside_exact));
+    f("surface_misplaced_exact", std::uint64_t(d.surface_misplaced_exact));
 }
 
 /** "%.6g" (or digits significant digits). */

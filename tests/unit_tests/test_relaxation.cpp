@@ -96,6 +96,7 @@ TEST(Relaxation, DiagnosticsMeasureTheSurfaceLayerAgainstTheExactShape)
     EXPECT_EQ(d.surface_particles_exact, layer + 1);
     EXPECT_NEAR(d.surface_distance_exact, (0.1 * layer + 0.7) / (layer + 1), 1e-9);
     EXPECT_EQ(d.particles_outside_exact, 1u);
+    EXPECT_EQ(d.surface_misplaced_exact, layer + 1); // every one more than dx/20 off
 }
 
 TEST(Relaxation, StableTimeStepTakesADisplacedLatticeParticlePartWayBack)

@@ -21,6 +21,8 @@ void printRunSummary(std::ostream &out, const std::vector<std::pair<std::string,
         out << line;
     };
     row("D_avg / dx, exact surface", start.surface_distance_exact, end.surface_distance_exact);
+    row("surface layer off by > dx/20, exact", double(start.surface_misplaced_exact),
+        double(end.surface_misplaced_exact));
     row("D_avg / dx, level set", start.surface_distance, end.surface_distance);
     row("residual, interior", start.residual_interior, end.residual_interior);
     row("residual, surface layer", start.residual_surface, end.residual_surface);

@@ -19,7 +19,7 @@ struct Accumulator
     double surface_distance = 0, surface_distance_exact = 0, residual_interior = 0, residual_surface = 0;
     double spacing = 0, spacing_squared = 0, spacing_min = std::numeric_limits<double>::max();
     double with_neighbour = 0; // the particles a spacing is measured for
-    std::size_t surface = 0, interior = 0, outside = 0, surface_exact = 0, outside_exact = 0;
+    std::size_t surface = 0, interior = 0, outside = 0, surface_exact = 0, outside_exact = 0, misplaced_exact = 0;
 
     void merge(const Accumulator &o)
     {
@@ -27,6 +27,7 @@ struct Accumulator
         surface_distance_exact += o.surface_distance_exact;
         surface_exact += o.surface_exact;
         outside_exact += o.outside_exact;
+        misplaced_exact += o.misplaced_exact;
         residual_interior += o.residual_interior;
         residual_surface += o.residual_surface;
         spacing += o.spacing;
@@ -139,7 +140,9 @@ RelaxationDiagnostics measureSweptConfiguration(InnerRelation &inner, const Verl
                     if (d >= -dx)
                     {
                         ++sum.surface_exact;
-                        sum.surface_distance_exact += std::abs(d + target()) / dx;
+                        const Real off = std::abs(d + target()) / dx;
+                        sum.surface_distance_exact += off;
+                        sum.misplaced_exact += off > 0.05;
                     }
                     if (d > 0.0)
                         ++sum.outside_exact;
@@ -186,6 +189,7 @@ RelaxationDiagnostics measureSweptConfiguration(InnerRelation &inner, const Verl
     d.surface_particles_exact = total.surface_exact;
     d.surface_distance_exact = total.surface_exact ? total.surface_distance_exact / total.surface_exact : 0.0;
     d.particles_outside_exact = total.outside_exact;
+    d.surface_misplaced_exact = total.misplaced_exact;
     return d;
 }
 
@@ -193,17 +197,17 @@ std::string RelaxationDiagnostics::csvHeader()
 {
     return "step,particles,surface_particles,interior_particles,D_avg,kinetic_energy,max_acceleration,"
            "residual_interior,residual_surface,spacing_mean,spacing_std_over_mean,spacing_min,particles_outside,"
-           "surface_particles_exact,D_avg_exact,particles_outside_exact";
+           "surface_particles_exact,D_avg_exact,particles_outside_exact,surface_misplaced_exact";
 }
 
 std::string RelaxationDiagnostics::csvRow() const
 {
     char line[512];
-    std::snprintf(line, sizeof(line), "%d,%zu,%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%.9g,%zu", step,
+    std::snprintf(line, sizeof(line), "%d,%zu,%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%.9g,%zu,%zu", step,
                   particles, surface_particles, interior_particles, surface_distance, kinetic_energy,
                   max_acceleration, residual_interior, residual_surface, spacing_mean, spacing_relative_std,
                   spacing_min, particles_outside, surface_particles_exact, surface_distance_exact,
-                  particles_outside_exact);
+                  particles_outside_exact, surface_misplaced_exact);
     return line;
 }
 

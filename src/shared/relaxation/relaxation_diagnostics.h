@@ -37,6 +37,7 @@ struct RelaxationDiagnostics
     std::size_t surface_particles_exact = 0;
     double surface_distance_exact = 0;  // D_avg_exact
     std::size_t particles_outside_exact = 0;
+    std::size_t surface_misplaced_exact = 0; // of the exact layer, more than dx/20 from that depth
 
     static std::string csvHeader();
     std::string csvRow() const;
