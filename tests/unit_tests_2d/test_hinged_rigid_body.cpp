@@ -137,8 +137,9 @@ TEST(HingedRigidBody, ARestartedBodyContinuesBitForBit)
         for (int k = first; k < first + steps; ++k)
         {
             body.setLoad(Vecd(3.0, -1.0), Eigen::Vector3d(0.0, 0.0, std::sin(0.01 * k)));
-            // Steps of varying size, as the fluid's, and a sliver where an output time cuts one short.
-            body.advance(k % 50 == 49 ? 1.0e-7 : 1.0e-3 * (1.0 + 0.1 * std::cos(0.7 * k)));
+            // Steps of varying size, as the fluid's, and a short one where an output time cuts
+            // one short; the restart follows one, so the next step is far longer than the last.
+            body.advance(k % 50 == 49 ? 3.0e-5 : 1.0e-3 * (1.0 + 0.1 * std::cos(0.7 * k)));
             body.angularAcceleration();
         }
     };
@@ -146,10 +147,11 @@ TEST(HingedRigidBody, ARestartedBodyContinuesBitForBit)
     straight.setState(0.0, 0.3, 0.0), first.setState(0.0, 0.3, 0.0);
     run(straight, 400, 0);
     run(first, 200, 0);
-    resumed.setState(first.time(), first.angle(), first.angularVelocity());
+    resumed.setState(first.time(), first.angle(), first.angularVelocity(), first.previousStep());
     run(resumed, 200, 200);
     EXPECT_EQ(resumed.time(), straight.time());
     EXPECT_EQ(resumed.angle(), straight.angle());
     EXPECT_EQ(resumed.angularVelocity(), straight.angularVelocity());
     EXPECT_GT(std::abs(straight.angle() - 0.3), 0.01); // it moved
+    EXPECT_THROW(resumed.setState(0.0, 0.0, 0.0, -1.0e-3), InputError);
 }

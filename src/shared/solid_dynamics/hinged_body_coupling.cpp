@@ -46,6 +46,7 @@ void HingedBodyCoupling::save(RestartState &state, const std::string &prefix) co
     state.values.emplace_back(prefix + "time", hinge_.time());
     state.values.emplace_back(prefix + "angle", hinge_.angle());
     state.values.emplace_back(prefix + "angular_velocity", hinge_.angularVelocity());
+    state.values.emplace_back(prefix + "previous_step", hinge_.previousStep());
     state.values.emplace_back(prefix + "angular_acceleration", motion_.state().angular_acceleration);
     state.values.emplace_back(prefix + "simbody_seconds", simbody_seconds_);
 }
@@ -56,7 +57,8 @@ void HingedBodyCoupling::restore(const RestartState &state, const std::string &p
     simbody_seconds_ = state.value(prefix + "simbody_seconds");
     if (!released_)
         return;
-    hinge_.setState(state.value(prefix + "time"), state.value(prefix + "angle"), state.value(prefix + "angular_velocity"));
+    hinge_.setState(state.value(prefix + "time"), state.value(prefix + "angle"), state.value(prefix + "angular_velocity"),
+                    state.value(prefix + "previous_step"));
     motion_.setState({hinge_.angle(), hinge_.angularVelocity(), state.value(prefix + "angular_acceleration")});
 }
 } // namespace bodyfit

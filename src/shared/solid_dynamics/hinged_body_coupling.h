@@ -36,7 +36,9 @@ class HingedBodyCoupling
     /** Wall time spent in Simbody. */
     double simbodySeconds() const { return simbody_seconds_; }
 
-    /** Its state as named restart values (prefix + "angle", ...), and back. */
+    /** Its state as named restart values (prefix + "angle", ...), and back: the body's time,
+     *  angle, angular velocity and previous step (see HingedRigidBody::setState), so that a
+     *  resumed run continues bit for bit. */
     void save(RestartState &state, const std::string &prefix) const;
     void restore(const RestartState &state, const std::string &prefix);
 

@@ -93,12 +93,16 @@ void HingedRigidBody::advance(Real dt)
     const Real end = integrator.getTime() + dt;
     try
     {
-        // One Runge-Kutta-Merson step of exactly dt, without error control: the coupling's step
-        // is far shorter than the body's time scales, and a step that depends only on the state
-        // lets a restarted run continue bit for bit.
+        // Runge-Kutta-Merson at a fixed step size of dt (the coupling's step is far shorter than
+        // the body's time scales), so error control has no other size to choose. Simbody keeps
+        // the size of the step before: a dt more than 0.1 % longer than it is taken as a step of
+        // that size and then the rest. What an advance computes thus depends on the state and
+        // the previous dt, which a restart gives back (setState). The first stepTo after
+        // initialize only reports the start, hence the loop.
         integrator.setFixedStepSize(dt);
         while (integrator.getTime() < end * (1.0 - 1e-14))
             integrator.stepTo(end);
+        previous_step_ = dt;
     }
     catch (const std::exception &e)
     {
@@ -112,8 +116,19 @@ void HingedRigidBody::advance(Real dt)
 
 void HingedRigidBody::setState(Real time, Real angle, Real angular_velocity)
 {
+    setState(time, angle, angular_velocity, previous_step_);
+}
+
+void HingedRigidBody::setState(Real time, Real angle, Real angular_velocity, Real previous_step)
+{
     if (!std::isfinite(time) || !std::isfinite(angle) || !std::isfinite(angular_velocity))
         throw InputError("hinged body: the state to set must be finite");
+    if (!(previous_step >= 0.0) || !std::isfinite(previous_step))
+        throw InputError("hinged body: the previous step must be non-negative and finite");
+    // initialize starts the integrator's step size from its initial one; -1 is Simbody's "none",
+    // as in a body that has not advanced yet.
+    simbody_->integrator.setFixedStepSize(previous_step > 0.0 ? previous_step : -1.0);
+    previous_step_ = previous_step;
     SimTK::State state = simbody_->integrator.getState();
     state.setTime(time);
     simbody_->pin.setOneQ(state, 0, angle);

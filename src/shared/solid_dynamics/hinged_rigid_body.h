@@ -39,9 +39,15 @@ class HingedRigidBody
      *  Simbody fails or the motion turns NaN. */
     void advance(Real dt);
 
-    /** Puts the body at an angle and angular velocity at a time (a released pendulum, a
-     *  restart); the load is cleared. */
+    /** Puts the body at an angle and angular velocity at a time (a released pendulum); the load
+     *  is cleared. */
     void setState(Real time, Real angle, Real angular_velocity);
+    /** The same, and the integrator goes on as after an advance of previous_step (a restart:
+     *  the next advance then takes the same steps as in the run that wrote it, see advance). */
+    void setState(Real time, Real angle, Real angular_velocity, Real previous_step);
+    /** The dt of the last advance, 0 before the first: with the angle, angular velocity and
+     *  time, all a restart needs to continue bit for bit. */
+    Real previousStep() const { return previous_step_; }
 
     Real time() const;
     Real angle() const;               // rad, anticlockwise about z, 0 at the start
@@ -55,5 +61,6 @@ class HingedRigidBody
     struct Simbody;
     HingedBodyProperties properties_;
     std::unique_ptr<Simbody> simbody_;
+    Real previous_step_ = 0.0;
 };
 } // namespace bodyfit

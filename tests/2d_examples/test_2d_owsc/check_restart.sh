@@ -1,22 +1,31 @@
 #!/bin/bash
 # A run stopped at 1.6 s and resumed from its restart file to 2.4 s against one run straight to
-# 2.4 s (lattice, dx = 0.04 m): every value of every row within 1e-9 of the straight run's
-# (relative, or absolute for values below 1). The fluid alone and the Simbody body alone continue
-# bit for bit; with the flap coupled the two runs part in the last bits.
+# 2.4 s (lattice, dx = 0.04 m, the flap released at 1 s): the two CSV files must be the same byte
+# for byte, the rows after 1.6 s that the resumed run computed included. The restart file holds
+# all the run carries from step to step, the flap's Simbody state with its previous step among
+# it, so the resumed run takes the same steps on the same doubles as the straight one.
 # usage: check_restart.sh PROGRAM FOLDER
 set -eu
 program=$1 folder=$2
+resume_time=1.6
 rm -rf "$folder" && mkdir -p "$folder"
 common=(--resolution 3 --initial lattice --threads 2)
-"$program" "${common[@]}" --end-time 1.6 --restart-interval 0.4 --output "$folder/resumed" > "$folder/first.log"
+"$program" "${common[@]}" --end-time $resume_time --restart-interval 0.4 --output "$folder/resumed" > "$folder/first.log"
 "$program" "${common[@]}" --end-time 2.4 --resume --output "$folder/resumed" > "$folder/resumed.log"
 "$program" "${common[@]}" --end-time 2.4 --output "$folder/straight" > "$folder/straight.log"
+# A resumed run that started again from 0 would match too: it must say where it resumed.
+grep -q "resumed from .* at t = $resume_time s" "$folder/resumed.log" ||
+    { echo "FAIL: the resumed run did not resume at $resume_time s (see $folder/resumed.log)"; exit 1; }
 a="$folder/resumed/test_2d_owsc_lattice.csv" b="$folder/straight/test_2d_owsc_lattice.csv"
+rows=$(($(wc -l < "$b") - 1))
+after=$(awk -F, -v t=$resume_time 'NR > 1 && $1 > t + 1e-9' "$b" | wc -l)
 [ "$(wc -l < "$a")" = "$(wc -l < "$b")" ] || { echo "FAIL: the resumed CSV has $(wc -l < "$a") lines, the straight one $(wc -l < "$b")"; exit 1; }
-paste -d'|' "$a" "$b" | awk -F'|' 'NR > 1 {
-    n = split($1, x, ","); split($2, y, ",");
-    for (c = 1; c <= n; ++c) {
-        d = x[c] - y[c]; if (d < 0) d = -d; s = (y[c] < 0 ? -y[c] : y[c]); if (s < 1) s = 1;
-        if (d > 1e-9 * s) { printf "FAIL: row %d column %d: resumed %s, straight %s\n", NR, c, x[c], y[c]; bad = 1; exit 1 }
-    }
-} END { if (!bad) print "resumed run matches the straight run (" NR - 1 " rows)" }'
+[ "$after" -gt 0 ] || { echo "FAIL: the straight CSV has no rows after $resume_time s"; exit 1; }
+if ! cmp -s "$a" "$b"; then
+    line=$(cmp "$a" "$b" | sed 's/.* line //')
+    echo "FAIL: line $line of the CSV differs:"
+    echo "  resumed  $(sed -n "${line}p" "$a")"
+    echo "  straight $(sed -n "${line}p" "$b")"
+    exit 1
+fi
+echo "resumed run equals the straight run byte for byte ($rows rows, $after of them after the resume at $resume_time s)"

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <memory>
 
@@ -199,6 +200,7 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
         first_sample = std::lround(state.time / settings.sample) + 1;
         if (snapshots)
             snapshots->resumeAt(state.time);
+        std::cout << "  resumed from " << restart_path << " at t = " << state.time << " s\n";
     }
     const auto writeRestart = [&](Real time) {
         RestartState state;
