@@ -66,7 +66,7 @@ TEST(VerletList, FindsTheCurrentPairsUntilSomeParticleMovedHalfTheSkin)
 }
 
 // The candidates come in the cell list's order whatever the thread count, so sums over them are
-// reproducible; the clipped cell search that builds them visits every cell a pair can lie in,
+// reproducible; the cell search that builds them visits every cell a pair can lie in,
 // including the boundary cells that hold points beyond the box.
 TEST(VerletList, BuildIsTheCellSearchWithinCutoffPlusSkin)
 {

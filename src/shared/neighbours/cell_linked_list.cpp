@@ -35,8 +35,6 @@ CellLinkedList::CellLinkedList(const BoundingBox &box, Real cutoff, Real skin)
                          " GB of memory for its cells: the particle spacing is too small for the domain");
     }
     cell_start_.assign(numberOfCells(number_of_cells_) + 1, 0);
-    radius_margin_cells_ = 1e-6 + 16.0 * std::numeric_limits<Real>::epsilon() * number_of_cells_.maxCoeff();
-    search_radius_cells_ = cells_per_cutoff + radius_margin_cells_;
 }
 
 void CellLinkedList::build(const std::vector<Vecd> &positions)

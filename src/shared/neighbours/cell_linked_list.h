@@ -1,9 +1,9 @@
 // Cell-linked list: particles binned into cells by a counting sort. The neighbour loop reads the
 // particles' current positions, so a pair's displacement is never a current r_i with a stale r_j.
 // Cells are half the cut-off plus skin wide and a point's neighbours are searched in the cells
-// within two of its own that a ball of the cut-off plus skin around the point reaches: a third
-// fewer candidates than cells of the whole cut-off, and a third fewer again than the whole cube
-// of cells within two.
+// within two of its own: a third fewer candidates than cells of the whole cut-off. Cutting the
+// rows further to the cells a ball reaches saves candidates but costs the fluid loops more than
+// it saves (see the commit message), so every row of the cube is visited.
 // The binning stays right for pairs within the cut-off until some particle has moved more than
 // the skin since the last build (Verlet's criterion, see needsRebuild). With no skin the list
 // must be rebuilt whenever particles move.
@@ -40,8 +40,9 @@ class CellLinkedList
     void forEachNeighbor(const Vecd &point, std::size_t i, const Function &f) const
     {
         const Vecd *positions = positions_->data();
-        forEachCandidateRow(point, search_radius_cells_, cells_per_cutoff, [&](std::uint32_t begin, std::uint32_t end) {
-            for (std::uint32_t k = begin; k < end; ++k)
+        forEachNeighbourCellRow(cellOf(point), number_of_cells_, cells_per_cutoff, [&](std::size_t first, std::size_t last) {
+            const std::uint32_t end = cell_start_[last + 1];
+            for (std::uint32_t k = cell_start_[first]; k < end; ++k)
             {
                 const std::uint32_t j = sorted_particles_[k];
                 const Vecd displacement = point - positions[j];
@@ -52,16 +53,16 @@ class CellLinkedList
         });
     }
 
-    /** Calls f(j) for every particle j binned in a cell that a ball of `radius` around point
-     *  reaches (with the skin added: a superset of the particles within radius until the list
-     *  needs a rebuild), in the order forEachNeighbor visits them. */
+    /** Calls f(j) for every particle j binned in the cells within reach of a ball of `radius`
+     *  around point (with the skin added: a superset of the particles within radius until the
+     *  list needs a rebuild), in the order forEachNeighbor visits them. */
     template <typename Function>
     void forEachParticleNear(const Vecd &point, Real radius, const Function &f) const
     {
-        const Real radius_cells = (radius + skin_) * inverse_cell_size_;
-        const int reach = static_cast<int>(std::ceil(radius_cells));
-        forEachCandidateRow(point, radius_cells + radius_margin_cells_, reach, [&](std::uint32_t begin, std::uint32_t end) {
-            for (std::uint32_t k = begin; k < end; ++k)
+        const int reach = static_cast<int>(std::ceil((radius + skin_) * inverse_cell_size_));
+        forEachNeighbourCellRow(cellOf(point), number_of_cells_, reach, [&](std::size_t first, std::size_t last) {
+            const std::uint32_t end = cell_start_[last + 1];
+            for (std::uint32_t k = cell_start_[first]; k < end; ++k)
                 f(static_cast<std::size_t>(sorted_particles_[k]));
         });
     }
@@ -107,21 +108,8 @@ class CellLinkedList
     }
 
   private:
-    /** f(begin, end) for the ranges of sorted_particles_ in the cells within `reach` of point's
-     *  cell that a ball of radius_cells (in cells) around it reaches. */
-    template <typename Function>
-    void forEachCandidateRow(const Vecd &point, Real radius_cells, int reach, const Function &f) const
-    {
-        const Vecd u = (point - origin_) * inverse_cell_size_;
-        forEachCellRowWithin(u, cellOf(point), number_of_cells_, reach, radius_cells,
-                             [&](std::size_t first, std::size_t last) { f(cell_start_[first], cell_start_[last + 1]); });
-    }
-
     Vecd origin_;
     Real cutoff_, cutoff_squared_, skin_, cell_size_, inverse_cell_size_;
-    // Cell coordinates round off by up to a few units in the last place of the number of cells;
-    // a ball that much larger keeps every cell a pair within the radius can lie in.
-    Real radius_margin_cells_, search_radius_cells_;
     Arrayi number_of_cells_;
     std::size_t builds_ = 0;
     const std::vector<Vecd> *positions_ = nullptr;
