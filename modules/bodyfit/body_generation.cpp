@@ -7,6 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -174,14 +175,16 @@ GenerationPlan planGeneration(const GenerateOptions &options)
     plan.mesh = readMesh(options);
     plan.read_seconds = timer.lap();
     plan.mesh_facts = describeMesh(*plan.mesh, options.mesh);
-    const std::string thin_parts = thinRegionWarning(findThinRegions(*plan.mesh, dx, 4.0 * dx), dx);
+    // One ray per triangle answers both questions below: walls thinner than dx, and than 3 dx.
+    const std::vector<Real> walls = wallThicknesses(*plan.mesh, 3.0 * dx);
+    const std::string thin_parts = thinRegionWarning(findThinRegions(*plan.mesh, walls, dx, 4.0 * dx), dx);
     if (!thin_parts.empty())
         plan.mesh_facts.warnings.push_back(thin_parts);
     // Walls and struts a few dx thick need level-set nodes closer than dx to keep both sides
     // apart (the stents: 3 to 4 dx across); thicker bodies do as well with nodes at dx.
     if (plan.options.refinement == 0)
         plan.options.refinement =
-            !thin_parts.empty() || !findThinRegions(*plan.mesh, 3.0 * dx, 4.0 * dx).empty() ? 2 : 1;
+            std::any_of(walls.begin(), walls.end(), [&](Real wall) { return wall < 3.0 * dx; }) ? 2 : 1;
     const BoundingBox &box = plan.mesh_facts.box;
     if (box.isEmpty() || !box.lower.allFinite() || !box.upper.allFinite())
         throw InputError("mesh '" + options.mesh + "' has no surface left after its repair at --scale " +

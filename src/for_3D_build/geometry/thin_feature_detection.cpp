@@ -1,5 +1,8 @@
 #include "thin_feature_detection.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -7,22 +10,45 @@
 
 namespace bodyfit
 {
-std::vector<ThinRegion> findThinRegions(const TriangleMeshShape &shape, Real thickness, Real group_size)
+std::vector<Real> wallThicknesses(const TriangleMeshShape &shape, Real max_thickness)
 {
     const SurfaceMesh &surface = shape.surface();
     const TriangleTree &tree = shape.surfaceTree();
+    std::vector<Real> walls(surface.triangles.size(), max_thickness);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, walls.size(), 256),
+                      [&](const tbb::blocked_range<std::size_t> &range) {
+                          for (std::size_t t = range.begin(); t != range.end(); ++t)
+                          {
+                              const auto &tri = surface.triangles[t];
+                              const Vec3d &a = surface.vertices[tri[0]], &b = surface.vertices[tri[1]],
+                                          &c = surface.vertices[tri[2]];
+                              const Vec3d normal = (b - a).cross(c - a);
+                              if (normal.norm() > 0.0)
+                                  walls[t] = tree.rayHitDistance((a + b + c) / 3.0, -normal.normalized(), max_thickness,
+                                                                 static_cast<int>(t));
+                          }
+                      });
+    return walls;
+}
+
+std::vector<ThinRegion> findThinRegions(const TriangleMeshShape &shape, Real thickness, Real group_size)
+{
+    return findThinRegions(shape, wallThicknesses(shape, thickness), thickness, group_size);
+}
+
+std::vector<ThinRegion> findThinRegions(const TriangleMeshShape &shape, const std::vector<Real> &walls, Real thickness,
+                                        Real group_size)
+{
+    const SurfaceMesh &surface = shape.surface();
     std::map<std::array<long, 3>, ThinRegion> groups; // ordered: the report does not depend on hashing
-    for (int t = 0; t < static_cast<int>(surface.triangles.size()); ++t)
+    for (std::size_t t = 0; t < surface.triangles.size() && t < walls.size(); ++t)
     {
+        const Real wall = walls[t];
+        if (!(wall < thickness))
+            continue;
         const auto &tri = surface.triangles[t];
         const Vec3d &a = surface.vertices[tri[0]], &b = surface.vertices[tri[1]], &c = surface.vertices[tri[2]];
-        const Vec3d normal = (b - a).cross(c - a);
-        if (!(normal.norm() > 0.0))
-            continue;
         const Vec3d centroid = (a + b + c) / 3.0;
-        const Real wall = tree.rayHitDistance(centroid, -normal.normalized(), thickness, t);
-        if (wall >= thickness)
-            continue;
         const std::array<long, 3> key{std::lround(std::floor(centroid.x() / group_size)),
                                       std::lround(std::floor(centroid.y() / group_size)),
                                       std::lround(std::floor(centroid.z() / group_size))};
