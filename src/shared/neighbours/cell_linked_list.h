@@ -91,6 +91,12 @@ class CellLinkedList
     Real cellSize() const { return cell_size_; }
     const Vecd &origin() const { return origin_; }
     const Arrayi &numberOfCellsPerAxis() const { return number_of_cells_; }
+    std::size_t memoryBytes() const
+    {
+        return (cell_start_.capacity() + particle_cells_.capacity() + sorted_particles_.capacity()) *
+                   sizeof(std::uint32_t) +
+               positions_at_build_.capacity() * sizeof(Vecd);
+    }
     /** Increases at every build, so that cached lists of particles in cells know when to refresh. */
     std::size_t builds() const { return builds_; }
 

@@ -65,6 +65,17 @@ void VerletList::build(const CellLinkedList &cells, const std::vector<Vecd> &pos
     positions_at_build_ = positions;
 }
 
+void VerletList::build(const BoundingBox &domain, const std::vector<Vecd> &positions)
+{
+    if (!cells_ || !(cells_domain_.lower == domain.lower && cells_domain_.upper == domain.upper))
+    {
+        cells_.emplace(domain, cutoff_ + skin_);
+        cells_domain_ = domain;
+    }
+    cells_->build(positions);
+    build(*cells_, positions);
+}
+
 bool VerletList::needsRebuild(const std::vector<Vecd> &positions) const
 {
     if (positions_ != &positions || positions.size() != positions_at_build_.size())

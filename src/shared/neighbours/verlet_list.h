@@ -9,6 +9,7 @@
 #include "cell_linked_list.h"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace bodyfit
@@ -23,6 +24,10 @@ class VerletList
      *  the list: every loop reads them), in the cell list's order, each particle's own in
      *  parallel so the list does not depend on the threads. */
     void build(const CellLinkedList &cells, const std::vector<Vecd> &positions);
+    /** The same from a cell list of the list's own over the domain, with cells half the cut-off
+     *  plus skin wide, so that the search reaches two cells each way (a cell list made for the
+     *  cut-off alone needs three for the skin). */
+    void build(const BoundingBox &domain, const std::vector<Vecd> &positions);
     /** True before the first build, when the particles are not those of the build (another count)
      *  or some particle moved more than half the skin since. */
     bool needsRebuild(const std::vector<Vecd> &positions) const;
@@ -59,7 +64,7 @@ class VerletList
     std::size_t memoryBytes() const
     {
         return start_.capacity() * sizeof(std::size_t) + candidates_.capacity() * sizeof(std::uint32_t) +
-               positions_at_build_.capacity() * sizeof(Vecd);
+               positions_at_build_.capacity() * sizeof(Vecd) + (cells_ ? cells_->memoryBytes() : 0);
     }
 
   private:
@@ -71,5 +76,7 @@ class VerletList
     std::vector<std::uint32_t> counts_;       // per particle, while building
     std::vector<std::vector<std::uint32_t>> block_candidates_; // per block of particles, while building
     std::vector<Vecd> positions_at_build_;
+    std::optional<CellLinkedList> cells_; // of the domain build, kept from build to build
+    BoundingBox cells_domain_;
 };
 } // namespace bodyfit

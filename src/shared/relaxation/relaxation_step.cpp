@@ -38,9 +38,9 @@ void RelaxationStep::updateConfiguration()
     const auto &positions = inner_.body().particles().positions();
     if (!pairs_ || pairs_->needsRebuild(positions))
     {
-        inner_.update();
+        inner_.update(); // also removes particles that left the domain, and checks the positions
         if (pairs_)
-            pairs_->build(inner_.cellLinkedList(), positions);
+            pairs_->build(inner_.body().system().domain(), positions);
     }
     else if (keep_cell_list_current_)
         inner_.update();
@@ -77,7 +77,7 @@ void RelaxationStep::moveAndBound()
             if (pairs_->needsRebuild(positions))
             {
                 inner_.update();
-                pairs_->build(inner_.cellLinkedList(), positions);
+                pairs_->build(inner_.body().system().domain(), positions);
             }
             times_.neighbours += timer.lap();
             removed_particles_ += removeCloseParticles(inner_, *pairs_, options_.close_pair_fraction);
