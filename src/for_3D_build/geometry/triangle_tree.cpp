@@ -67,7 +67,6 @@ TriangleTree::TriangleTree(const SurfaceMesh &mesh) : mesh_(mesh)
         centroids[t] = (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
     }
     nodes_.reserve(2 * (n / triangles_per_leaf + 1));
-    clusters_.reserve(nodes_.capacity());
     if (n > 0)
         build(0, n, centroids);
 }
@@ -76,7 +75,6 @@ int TriangleTree::build(int begin, int end, std::vector<Vec3d> &centroids)
 {
     const int index = static_cast<int>(nodes_.size());
     nodes_.push_back(Node());
-    clusters_.push_back(Cluster());
     Vec3d lower = Vec3d::Constant(std::numeric_limits<Real>::max()), upper = -lower;
     Vec3d centroid_lower = lower, centroid_upper = upper;
     for (int k = begin; k < end; ++k)
@@ -103,10 +101,9 @@ int TriangleTree::build(int begin, int end, std::vector<Vec3d> &centroids)
         area += 0.5 * twice_area_normal.norm();
         weighted_centroid += 0.5 * twice_area_normal.norm() * centroids[triangle_order_[k]];
     }
-    Cluster &cluster = clusters_[index];
-    cluster.area_normal = area_normal;
-    cluster.centroid = area > 0.0 ? Vec3d(weighted_centroid / area) : Vec3d(0.5 * (lower + upper));
-    cluster.radius = (cluster.centroid - lower).cwiseAbs().cwiseMax((cluster.centroid - upper).cwiseAbs()).norm();
+    nodes_[index].area_normal = area_normal;
+    nodes_[index].centroid = area > 0.0 ? Vec3d(weighted_centroid / area) : Vec3d(0.5 * (lower + upper));
+    nodes_[index].radius = (nodes_[index].centroid - lower).cwiseAbs().cwiseMax((nodes_[index].centroid - upper).cwiseAbs()).norm();
     if (end - begin <= triangles_per_leaf)
     {
         nodes_[index].first = begin;
@@ -134,11 +131,10 @@ Real TriangleTree::windingNumber(const Vec3d &p) const
 Real TriangleTree::windingNumber(const Vec3d &p, int index) const
 {
     const Node &node = nodes_[index];
-    const Cluster &cluster = clusters_[index];
-    const Vec3d to_cluster = cluster.centroid - p;
+    const Vec3d to_cluster = node.centroid - p;
     const Real distance = to_cluster.norm();
-    if (distance > far_field_ratio * cluster.radius)
-        return cluster.area_normal.dot(to_cluster) / (distance * distance * distance);
+    if (distance > far_field_ratio * node.radius)
+        return node.area_normal.dot(to_cluster) / (distance * distance * distance);
     if (node.count > 0)
     {
         Real angle = 0.0;
@@ -256,21 +252,14 @@ Real TriangleTree::closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &
     max_distance = std::min(max_distance, (p - root.lower).cwiseAbs().cwiseMax((p - root.upper).cwiseAbs()).norm());
     Real best_squared = max_distance * max_distance;
 
-    // Each entry keeps its box's squared distance, measured when it was pushed.
-    struct Entry
-    {
-        int node;
-        Real squared_distance;
-    };
-    Entry stack[128];
+    int stack[128];
     int top = 0;
-    stack[top++] = {0, squaredDistanceToBox(p, root)};
+    stack[top++] = 0;
     while (top > 0)
     {
-        const Entry entry = stack[--top];
-        if (entry.squared_distance >= best_squared)
+        const Node &node = nodes_[stack[--top]];
+        if (squaredDistanceToBox(p, node) >= best_squared)
             continue;
-        const Node &node = nodes_[entry.node];
         if (node.count > 0)
         {
             for (int k = node.first; k < node.first + node.count; ++k)
@@ -290,14 +279,18 @@ Real TriangleTree::closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &
             continue;
         }
         // Push the farther child first so the nearer one is searched first and tightens the bound.
-        const Entry left{node.left, squaredDistanceToBox(p, nodes_[node.left])};
-        const Entry right{node.right, squaredDistanceToBox(p, nodes_[node.right])};
-        const Entry &nearer = left.squared_distance <= right.squared_distance ? left : right;
-        const Entry &farther = left.squared_distance <= right.squared_distance ? right : left;
-        if (farther.squared_distance < best_squared)
-            stack[top++] = farther;
-        if (nearer.squared_distance < best_squared)
-            stack[top++] = nearer;
+        const int left = node.left, right = node.right;
+        const Real dl = squaredDistanceToBox(p, nodes_[left]), dr = squaredDistanceToBox(p, nodes_[right]);
+        if (dl <= dr)
+        {
+            stack[top++] = right;
+            stack[top++] = left;
+        }
+        else
+        {
+            stack[top++] = left;
+            stack[top++] = right;
+        }
     }
     return std::sqrt(best_squared);
 }

@@ -38,19 +38,14 @@ class TriangleTree
     Real rayHitDistance(const Vec3d &origin, const Vec3d &direction, Real max_distance, int skip = -1) const;
 
   private:
-    // What the distance and ray queries read, in one cache line; the winding number's far-field
-    // data of the same node apart, in clusters_.
-    struct alignas(64) Node
+    struct Node
     {
         Vec3d lower = Vec3d::Zero(), upper = Vec3d::Zero();
         int first = 0, count = 0; // leaf: triangles [first, first + count) of the order
         int left = -1, right = -1; // inner node: children
-    };
-    struct Cluster
-    {
         Vec3d centroid = Vec3d::Zero();    // area-weighted centroid of the triangles below
         Vec3d area_normal = Vec3d::Zero(); // sum of area times unit normal of the triangles below
-        Real radius = 0;                   // of the ball around centroid holding the triangles below
+        Real radius = 0;           // of the ball around centroid holding the triangles below
     };
     Real windingNumber(const Vec3d &p, int node) const;
     int build(int begin, int end, std::vector<Vec3d> &centroids);
@@ -60,6 +55,5 @@ class TriangleTree
     const SurfaceMesh &mesh_;
     std::vector<int> triangle_order_;
     std::vector<Node> nodes_;
-    std::vector<Cluster> clusters_; // per node
 };
 } // namespace bodyfit
