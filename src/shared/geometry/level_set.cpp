@@ -216,46 +216,33 @@ bool LevelSet::stencil(const Vecd &point, Stencil &stencil) const
         stencil.across_middle = false;
         return false;
     }
+    Arrayi nodes[Stencil::corners];
+    for (int corner = 0; corner < Stencil::corners; ++corner)
+        stencil.weight[corner] = cornerNode(cell, stencil.fraction, corner, nodes[corner]);
     bool beside_middle = false;
     const Arrayi block = cell / block_size, local = cell - block * block_size;
     const int state = block_state_[linearCellIndex(block, number_of_blocks_)];
-    if ((local < block_size - 1).all() && state < 0)
+    if ((local < block_size - 1).all())
     {
-        // A cell within one block far from the surface: no node of it is stored.
+        // Most cells lie within one block: one lookup serves every corner, whose slots are the
+        // lower corner's plus a fixed offset each (or none, in a block far from the surface).
+        const long lower = static_cast<long>(state) * nodes_per_block +
+                           static_cast<long>(linearCellIndex(local, Arrayi::Constant(block_size)));
         const Real far_phi = state == far_inside ? -far_value_ : far_value_;
         for (int corner = 0; corner < Stencil::corners; ++corner)
         {
-            Arrayi node;
-            stencil.weight[corner] = cornerNode(cell, stencil.fraction, corner, node);
-            stencil.slot[corner] = -1;
-            stencil.phi[corner] = far_phi;
-        }
-    }
-    else if ((local < block_size - 1).all())
-    {
-        // Most cells lie within one stored block: the corners' slots are the lower one's plus a
-        // fixed offset each, with no block to look up per corner.
-        const long lower = static_cast<long>(state) * nodes_per_block +
-                           static_cast<long>(linearCellIndex(local, Arrayi::Constant(block_size)));
-        for (int corner = 0; corner < Stencil::corners; ++corner)
-        {
-            Arrayi node;
-            stencil.weight[corner] = cornerNode(cell, stencil.fraction, corner, node);
             long offset = 0;
             for (int d = 0; d < Dimensions; ++d)
                 offset = offset * block_size + ((corner >> d) & 1);
-            const long slot = lower + offset;
-            stencil.slot[corner] = slot;
-            stencil.phi[corner] = storedSignedDistance(slot);
-            beside_middle = beside_middle || beside_middle_[slot];
+            stencil.slot[corner] = state >= 0 ? lower + offset : -1;
+            stencil.phi[corner] = state >= 0 ? storedSignedDistance(lower + offset) : far_phi;
+            beside_middle = beside_middle || (state >= 0 && beside_middle_[lower + offset]);
         }
     }
     else
         for (int corner = 0; corner < Stencil::corners; ++corner)
         {
-            Arrayi node;
-            stencil.weight[corner] = cornerNode(cell, stencil.fraction, corner, node);
-            const long slot = nodeSlot(node, stencil.phi[corner]);
+            const long slot = nodeSlot(nodes[corner], stencil.phi[corner]);
             stencil.slot[corner] = slot;
             if (slot >= 0)
             {

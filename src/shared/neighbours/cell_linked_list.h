@@ -1,9 +1,9 @@
 // Cell-linked list: particles binned into cells by a counting sort. The neighbour loop reads the
 // particles' current positions, so a pair's displacement is never a current r_i with a stale r_j.
 // Cells are half the cut-off plus skin wide and a point's neighbours are searched in the cells
-// within two of its own: a third fewer candidates than cells of the whole cut-off. Cutting the
-// rows further to the cells a ball reaches saves candidates but costs the fluid loops more than
-// it saves (see the commit message), so every row of the cube is visited.
+// within two of its own: a third fewer candidates than cells of the whole cut-off. Every row of
+// that cube is visited: cutting rows to the cells a ball reaches costs the pair loops more in
+// bookkeeping per row than the candidates it saves.
 // The binning stays right for pairs within the cut-off until some particle has moved more than
 // the skin since the last build (Verlet's criterion, see needsRebuild). With no skin the list
 // must be rebuilt whenever particles move.

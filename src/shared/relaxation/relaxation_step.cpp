@@ -35,16 +35,18 @@ Real RelaxationStep::exec()
 void RelaxationStep::updateConfiguration()
 {
     Timer timer;
-    const auto &positions = inner_.body().particles().positions();
-    if (!pairs_ || pairs_->needsRebuild(positions))
-    {
-        inner_.update(); // also removes particles that left the domain, and checks the positions
-        if (pairs_)
-            pairs_->build(inner_.body().system().domain(), positions);
-    }
+    if (!pairs_ || pairs_->needsRebuild(inner_.body().particles().positions()))
+        rebuildNeighbours();
     else if (keep_cell_list_current_)
         inner_.update();
     times_.neighbours += timer.lap();
+}
+
+void RelaxationStep::rebuildNeighbours()
+{
+    inner_.update(); // also removes particles that left the domain, and checks the positions
+    if (pairs_)
+        pairs_->build(inner_.body().system().domain(), inner_.body().particles().positions());
 }
 
 void RelaxationStep::computeAcceleration()
@@ -70,15 +72,11 @@ void RelaxationStep::moveAndBound()
     ++steps_;
     if (options_.close_pair_interval > 0 && steps_ % options_.close_pair_interval == 0)
     {
-        const auto &positions = inner_.body().particles().positions();
         if (pairs_)
         {
             // The list must hold for the moved particles; a build here serves the next step too.
-            if (pairs_->needsRebuild(positions))
-            {
-                inner_.update();
-                pairs_->build(inner_.body().system().domain(), positions);
-            }
+            if (pairs_->needsRebuild(inner_.body().particles().positions()))
+                rebuildNeighbours();
             times_.neighbours += timer.lap();
             removed_particles_ += removeCloseParticles(inner_, *pairs_, options_.close_pair_fraction);
         }

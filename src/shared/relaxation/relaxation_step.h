@@ -72,6 +72,9 @@ class RelaxationStep
     const RelaxationStepTimes &times() const { return times_; }
 
   private:
+    /** The body's cell list, and the Verlet list if there is one, for the current positions. */
+    void rebuildNeighbours();
+
     InnerRelation &inner_;
     RelaxationOptions options_;
     std::optional<VerletList> pairs_;
