@@ -2,7 +2,7 @@
 // by default) run with 1 and 2 threads. Reports acoustic particle-steps per second (all particles,
 // fluid and wall, times acoustic steps, over the wall time of the steps), peak resident bytes per
 // particle, and the share of the time each dynamics class takes. The steps are FluidTimeStepper's
-// (same classes, same order, no skin) with each exec timed; --stepper runs FluidTimeStepper itself
+// (same classes, same order, no skin, the fluid's pair list unless --cells) with each exec timed; --stepper runs FluidTimeStepper itself
 // instead, untimed per class, to show the timing costs nothing.
 #include "dambreak_setup.h"
 #include "density_relaxation.h"
@@ -49,11 +49,14 @@ auto timed(double &seconds, F &&f)
     }
 }
 
-Measurement runDamBreak(const CaseSetup &setup, int resolution, int threads, Real end_time, bool use_stepper)
+Measurement runDamBreak(const CaseSetup &setup, int resolution, int threads, Real end_time, bool use_stepper,
+                        bool pair_list)
 {
     DamBreakBodies bodies(setup, resolution, threads);
     bodies.initialize();
     FluidBody &water = bodies.water;
+    if (pair_list)
+        water.keepPairList();
     InnerRelation water_inner(water);
     ContactRelation water_walls(water, {&bodies.walls});
     ComplexRelation complex(water_inner, water_walls);
@@ -66,6 +69,7 @@ Measurement runDamBreak(const CaseSetup &setup, int resolution, int threads, Rea
         options.gravity = -bodies.geometry.g * Vecd::Unit(Dimensions - 1);
         options.reference_speed = bodies.geometry.frontSpeed();
         options.viscosity = false;
+        options.pair_list = pair_list;
         FluidTimeStepper stepper(complex, options);
         stepper.advanceTo(t_end);
         m.acoustic_steps = double(stepper.statistics().acoustic_steps);
@@ -87,7 +91,7 @@ Measurement runDamBreak(const CaseSetup &setup, int resolution, int threads, Rea
     {
         health_check.setStep(advection_steps, time);
         timed(s["FluidHealthCheck"], [&] { health_check.exec(); });
-        timed(s["ComplexRelation::update (cell lists)"], [&] { complex.update(); });
+        timed(s["ComplexRelation::update (neighbour lists)"], [&] { complex.update(); });
         const Real advection_dt = std::min(timed(s["AdvectionTimeStep"], [&] { return advection_step.exec(); }), t_end - time);
         timed(s["GravityAcceleration"], [&] { gravity.exec(); });
         timed(s["DensitySummationFreeSurface"], [&] { density_summation.exec(); });
@@ -118,13 +122,14 @@ try
     int resolution = setup.resolution;
     double end_time = setup.end_time;
     std::string thread_list = "1,2";
-    bool use_stepper = false;
+    bool use_stepper = false, cells = false;
     po::options_description options("bench_fluid: the dam break's WCSPH steps, timed");
     options.add_options()("help", "this text")                                                          //
         ("resolution", po::value<int>(&resolution)->default_value(resolution), "cells per column height H") //
         ("end-time", po::value<double>(&end_time)->default_value(end_time), "end time, in t sqrt(g/H)")   //
         ("threads", po::value<std::string>(&thread_list)->default_value(thread_list), "thread counts, comma-separated") //
-        ("stepper", po::bool_switch(&use_stepper), "run FluidTimeStepper itself (no per-class times)");
+        ("stepper", po::bool_switch(&use_stepper), "run FluidTimeStepper itself (no per-class times)") //
+        ("cells", po::bool_switch(&cells), "the fluid's own neighbours from its cells, not its pair list");
     po::variables_map values;
     try
     {
@@ -161,7 +166,7 @@ try
     std::cout << Dimensions << "-D dam break, H/" << resolution << ", to t sqrt(g/H) = " << end_time << "\n";
     for (int n : threads)
     {
-        const Measurement m = runDamBreak(setup, resolution, n, end_time, use_stepper);
+        const Measurement m = runDamBreak(setup, resolution, n, end_time, use_stepper, !cells);
         const double peak = peakResidentMemoryBytes();
         std::cout << std::setprecision(3) << "threads " << n << ": " << m.particles << " particles, "
                   << m.acoustic_steps << " acoustic steps, " << m.seconds << " s, "

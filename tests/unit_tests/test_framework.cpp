@@ -15,6 +15,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <set>
 
 using namespace bodyfit;
 
@@ -132,6 +133,56 @@ TEST(Framework, NeighboursAreFoundFromCurrentPositionsWithinTheSkin)
     EXPECT_EQ(pairs, bruteForcePairs(positions, positions, cutoff) - positions.size());
     positions[7][1] += 1.1 * skin;
     EXPECT_TRUE(body.cellLinkedList().needsRebuild());
+}
+
+TEST(Framework, APairListGivesTheCellSearchsPairsAndFollowsSortingAndRemoval)
+{
+    const Real dx = 0.1;
+    SPHSystem system(BoundingBox(Vecd::Constant(-1.0), Vecd::Constant(1.0)), dx);
+    SPHBody body(system, "block", boxBody(Vecd::Constant(-0.5), Vecd::Constant(0.5), dx));
+    generateLatticeParticles(body);
+    const Real skin = 0.2 * dx;
+    body.setNeighbourSkin(skin);
+    body.keepPairList();
+    InnerRelation inner(body);
+    ASSERT_NE(body.pairList(), nullptr);
+    auto &positions = body.particles().positions();
+    const Real cutoff = body.kernel().cutoffRadius();
+    const auto pairsOf = [&](bool from_pair_list) {
+        std::set<std::pair<std::size_t, std::size_t>> pairs;
+        for (std::size_t i = 0; i < positions.size(); ++i)
+        {
+            const auto add = [&](std::size_t j, const Vecd &displacement, Real distance) {
+                EXPECT_EQ(displacement, positions[i] - positions[j]);
+                EXPECT_DOUBLE_EQ(distance, displacement.norm());
+                pairs.insert({i, j});
+            };
+            if (from_pair_list)
+                inner.forEachNeighbor(i, add);
+            else
+                body.cellLinkedList().forEachNeighbor(positions[i], i, add);
+        }
+        return pairs;
+    };
+    // Within half the skin (each particle of a pair may move towards the other) the list holds
+    // every pair now within the cut-off, at its current distance.
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        positions[i][i % Dimensions] += 0.45 * skin * std::sin(3.0 * i);
+    EXPECT_FALSE(body.neighboursNeedRebuild());
+    EXPECT_GT(body.neighbourMoveAllowance(), 0.0);
+    EXPECT_EQ(pairsOf(true), pairsOf(false));
+    EXPECT_EQ(pairsOf(true).size(), bruteForcePairs(positions, positions, cutoff) - positions.size());
+    positions[7][1] += 0.6 * skin;
+    EXPECT_TRUE(body.neighboursNeedRebuild());
+    EXPECT_LT(body.neighbourMoveAllowance(), 0.0);
+    // Sorting and the removal of a particle that left the domain change indices: the list follows.
+    body.sortParticlesByCell();
+    EXPECT_FALSE(body.neighboursNeedRebuild());
+    EXPECT_EQ(pairsOf(true), pairsOf(false));
+    positions[11][0] = 5.0;
+    inner.update();
+    EXPECT_EQ(body.particlesLost(), 1u);
+    EXPECT_EQ(pairsOf(true), pairsOf(false));
 }
 
 TEST(Framework, ParticleLeavingTheDomainIsRemovedAndCounted)

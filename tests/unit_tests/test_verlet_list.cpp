@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <random>
 #include <set>
+#include <stdexcept>
 
 using namespace bodyfit;
 
@@ -43,10 +44,14 @@ TEST(VerletList, FindsTheCurrentPairsUntilSomeParticleMovedHalfTheSkin)
     for (Vecd &p : positions)
         p = Vecd(coordinate(random), coordinate(random), 0.5 * coordinate(random));
     const Real cutoff = 0.3, skin = 0.1;
-    CellLinkedList cells(BoundingBox(Vecd::Zero(), Vecd::Constant(2.0)), cutoff);
+    CellLinkedList cells(BoundingBox(Vecd::Zero(), Vecd::Constant(2.0)), cutoff, skin);
     cells.build(positions);
     VerletList list(cutoff, skin);
     EXPECT_TRUE(list.needsRebuild(positions));
+    // Cells sized for the cut-off alone do not reach the skin's candidates.
+    CellLinkedList short_cells(BoundingBox(Vecd::Zero(), Vecd::Constant(2.0)), cutoff);
+    short_cells.build(positions);
+    EXPECT_THROW(list.build(short_cells, positions), std::logic_error);
     list.build(cells, positions);
     EXPECT_FALSE(list.needsRebuild(positions));
     EXPECT_EQ(listPairs(list, positions), bruteForcePairs(positions, cutoff));
@@ -76,7 +81,7 @@ TEST(VerletList, BuildIsTheCellSearchWithinCutoffPlusSkin)
     for (Vecd &p : positions)
         p = Vecd(coordinate(random), coordinate(random), coordinate(random));
     const Real cutoff = 0.2, skin = 0.07;
-    CellLinkedList cells(BoundingBox(Vecd::Zero(), Vecd::Ones()), cutoff);
+    CellLinkedList cells(BoundingBox(Vecd::Zero(), Vecd::Ones()), cutoff, skin);
     cells.build(positions);
     VerletList list(cutoff, skin);
     list.build(cells, positions);

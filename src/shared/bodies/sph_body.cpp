@@ -41,6 +41,27 @@ const LevelSetShape &SPHBody::shape() const
 void SPHBody::setNeighbourSkin(Real skin)
 {
     cell_list_ = CellLinkedList(system_.domain(), kernel_.cutoffRadius(), skin);
+    if (pair_list_)
+        keepPairList();
+}
+
+void SPHBody::keepPairList()
+{
+    pair_list_.emplace(kernel_.cutoffRadius(), cell_list_.skin());
+    if (cell_list_.builds() > 0)
+        updateCellLinkedList();
+}
+
+bool SPHBody::neighboursNeedRebuild() const
+{
+    return pair_list_ ? pair_list_->needsRebuild(particles_.positions()) : cell_list_.needsRebuild();
+}
+
+Real SPHBody::neighbourMoveAllowance() const
+{
+    if (pair_list_)
+        return 0.5 * pair_list_->skin() - pair_list_->maxDisplacementSinceBuild(particles_.positions());
+    return cell_list_.skin() - cell_list_.maxDisplacementSinceBuild();
 }
 
 void SPHBody::updateCellLinkedList()
@@ -68,6 +89,8 @@ void SPHBody::updateCellLinkedList()
         particles_lost_ += outside;
     }
     cell_list_.build(particles_.positions());
+    if (pair_list_)
+        pair_list_->build(cell_list_, particles_.positions());
 }
 
 void SPHBody::sortParticlesByCell()
@@ -76,5 +99,7 @@ void SPHBody::sortParticlesByCell()
     const auto &order = cell_list_.particlesInCellOrder();
     particles_.reorder(std::vector<std::size_t>(order.begin(), order.end()));
     cell_list_.build(particles_.positions());
+    if (pair_list_)
+        pair_list_->build(cell_list_, particles_.positions());
 }
 } // namespace bodyfit

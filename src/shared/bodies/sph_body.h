@@ -6,12 +6,14 @@
 
 #include "base_particles.h"
 #include "cell_linked_list.h"
+#include "verlet_list.h"
 #include "level_set_shape.h"
 #include "material.h"
 #include "sph_system.h"
 #include "wendland_c2_kernel.h"
 
 #include <memory>
+#include <optional>
 
 namespace bodyfit
 {
@@ -62,6 +64,19 @@ class SPHBody
     /** The skin of the cell-linked list (see CellLinkedList): 0 (the default) when the list is
      *  rebuilt whenever the particles move. */
     void setNeighbourSkin(Real skin);
+    /** Keeps a list of the body's own pairs within the cut-off plus the neighbour skin (a Verlet
+     *  list), rebuilt with the cell-linked list; inner relations then loop over it instead of the
+     *  cells: half the candidates, all of them in one contiguous run per particle. */
+    void keepPairList();
+    /** The body's own pairs if it keeps them (keepPairList), else null. */
+    const VerletList *pairList() const { return pair_list_ ? &*pair_list_ : nullptr; }
+    /** True when the inner neighbours must be rebuilt before the next loop: always without a skin,
+     *  else once some particle moved farther than the skin allows (the pair list's half skin, the
+     *  cell list's whole skin). */
+    bool neighboursNeedRebuild() const;
+    /** How much farther the particles may move (the farthest first) before a pair within the
+     *  cut-off could be missed: the allowance neighboursNeedRebuild tests. */
+    Real neighbourMoveAllowance() const;
     CellLinkedList &cellLinkedList() { return cell_list_; }
     const CellLinkedList &cellLinkedList() const { return cell_list_; }
     /** Removes the particles that have left the system's domain (counted in particlesLost()),
@@ -85,6 +100,7 @@ class SPHBody
     WendlandC2Kernel kernel_;
     BaseParticles particles_;
     CellLinkedList cell_list_;
+    std::optional<VerletList> pair_list_;
     std::size_t particles_lost_ = 0;
 };
 

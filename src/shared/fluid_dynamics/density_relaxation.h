@@ -32,7 +32,7 @@ class DensityRelaxationRiemann : public FluidWallDynamics
         Real density_change_rate = 0.0;
         Vecd p_dissipation = Vecd::Zero();
         inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &r_ij, Real r) {
-            const Vecd e_ij = r_ij / r;
+            const Vecd e_ij = r_ij * (1.0 / r);
             const Real dW_V = kernel_.dW(r) * volume_[j];
             const Real u_jump = (v_i - vel_[j]).dot(e_ij);
             density_change_rate += u_jump * dW_V;

@@ -28,6 +28,8 @@ FluidTimeStepper::FluidTimeStepper(ComplexRelation &fluid_walls, const FluidTime
       advection_step_(fluid_, options.reference_speed, options.advection_cfl),
       acoustic_step_(fluid_, options.acoustic_cfl), health_check_(fluid_)
 {
+    if (options.pair_list)
+        fluid_.keepPairList();
     if (options.viscosity)
         viscous_ = std::make_unique<InteractionDynamics<ViscousAcceleration>>(fluid_walls);
     if (options.transport_velocity_correction)
@@ -43,13 +45,12 @@ void FluidTimeStepper::rebuildNeighbourLists()
 void FluidTimeStepper::advanceTo(Real end_time)
 {
     const auto start = std::chrono::steady_clock::now();
-    const CellLinkedList &list = fluid_.cellLinkedList();
-    const Real skin = list.skin();
+    const Real skin = fluid_.cellLinkedList().skin();
     while (time_ < end_time * (1.0 - 1e-12))
     {
         health_check_.setStep(statistics_.advection_steps, time_);
         health_check_.exec();
-        if (skin <= 0.0 || list.needsRebuild())
+        if (skin <= 0.0 || fluid_.neighboursNeedRebuild())
             rebuildNeighbourLists();
         const Real advection_dt = std::min(advection_step_.exec(), end_time - time_);
         gravity_.exec();
@@ -69,7 +70,7 @@ void FluidTimeStepper::advanceTo(Real end_time)
                 action(time_ + dt, dt);
             // Within this step no particle moves more than about (largest speed) dt; rebuild
             // before that could carry a pair across the skin.
-            if (skin > 0.0 && list.maxDisplacementSinceBuild() + 2.0 * acoustic_step_.largestSpeed() * dt > skin)
+            if (skin > 0.0 && 2.0 * acoustic_step_.largestSpeed() * dt > fluid_.neighbourMoveAllowance())
                 rebuildNeighbourLists();
             pressure_relaxation_.exec(dt);
             density_relaxation_.exec(dt);

@@ -1,10 +1,12 @@
 // The dual-criteria time stepping of a weakly-compressible fluid with walls, written once: each
 // advection step sets gravity as the prior acceleration, sums the density, adds viscosity and the
 // transport correction, then fills itself with acoustic steps (pressure relaxation, density
-// relaxation). Neighbours: with no skin on the fluid's cell-linked list, the list is rebuilt once
-// per advection step (pairs that close in within the step are missed until the next); with a
-// skin, it is rebuilt whenever Verlet's criterion says a pair within the cut-off could be missed
-// before the next acoustic step ends, so no pair is ever missed.
+// relaxation). Neighbours: with no skin on the fluid's cell-linked list, the lists are rebuilt
+// once per advection step, so the pairs are the advection step's, held over its acoustic steps as
+// in SPHinXsys's dual-criteria scheme, while every distance is the current one (pairs that close
+// in within the step are missed until the next); with a skin, they are rebuilt whenever Verlet's
+// criterion says a pair within the cut-off could be missed before the next acoustic step ends, so
+// no pair is ever missed.
 #pragma once
 
 #include "density_relaxation.h"
@@ -34,6 +36,9 @@ struct FluidTimeStepperOptions
     // a fluid at rest settles at rho g H rather than about 3 % above it.
     bool lattice_gradient_normalisation = false;
     int sort_every = 100;                       // advection steps between sorting particles by cell (0: never)
+    // The fluid's own pairs from a pair list built with its cell list (SPHBody::keepPairList)
+    // rather than from its cells; false searches the cells in every loop.
+    bool pair_list = true;
 };
 
 struct FluidStepStatistics

@@ -42,9 +42,9 @@ class PressureRelaxationRiemann : public FluidWallDynamics
         Vecd acceleration = Vecd::Zero();
         Real rho_dissipation = 0.0;
         inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &r_ij, Real r) {
-            const Real dW_V = kernel_.dW(r) * volume_[j];
-            acceleration -= (p_i + p_[j]) * dW_V / r * r_ij;
-            rho_dissipation += riemann_.dissipativeVelocityJump(p_i - p_[j]) * dW_V;
+            const Real dW_V_over_r = kernel_.dWOverR(r) * volume_[j]; // no division per pair
+            acceleration -= (p_i + p_[j]) * dW_V_over_r * r_ij;
+            rho_dissipation += riemann_.dissipativeVelocityJump(p_i - p_[j]) * dW_V_over_r * r;
         });
         const Vecd &prior_i = acc_prior_[i];
         for (std::size_t k = 0; k < walls_.size(); ++k)

@@ -7,6 +7,7 @@
 #include "weakly_compressible_fluid.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace bodyfit
 {
@@ -22,7 +23,10 @@ class AcousticRiemannSolver
     /** The dissipative part of the interface pressure for u_jump = (v_i - v_j) . e_ij. */
     Real dissipativePressureJump(Real u_jump) const
     {
-        return rho0c0_ * u_jump * std::min(limiter_coefficient * std::max(u_jump * inv_c0_, Real(0)), Real(1));
+        // max(x, 0) as (x + |x|) / 2, exact and without a branch: the sign of u_jump is a coin
+        // toss from pair to pair, which a branch mispredicts half the time.
+        const Real x = limiter_coefficient * (u_jump * inv_c0_);
+        return rho0c0_ * u_jump * std::min(Real(0.5) * (x + std::abs(x)), Real(1));
     }
     /** The dissipative part of the interface velocity for p_jump = p_i - p_j. */
     Real dissipativeVelocityJump(Real p_jump) const { return p_jump * inv_rho0c0_; }

@@ -67,6 +67,18 @@ class CellLinkedList
         });
     }
 
+    /** Calls f(j) for every particle binned within cells_per_cutoff cells of the point's cell: right
+     *  after a build, a superset of the particles within the cut-off plus the skin of the point. */
+    template <typename Function>
+    void forEachParticleWithinReach(const Vecd &point, const Function &f) const
+    {
+        forEachNeighbourCellRow(cellOf(point), number_of_cells_, cells_per_cutoff, [&](std::size_t first, std::size_t last) {
+            const std::uint32_t end = cell_start_[last + 1];
+            for (std::uint32_t k = cell_start_[first]; k < end; ++k)
+                f(static_cast<std::size_t>(sorted_particles_[k]));
+        });
+    }
+
     /** Calls f(j) for every particle binned in a cell whose index lies in [lower, upper). */
     template <typename Function>
     void forEachParticleInCells(const Arrayi &lower, const Arrayi &upper, const Function &f) const

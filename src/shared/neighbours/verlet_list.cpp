@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 namespace bodyfit
 {
@@ -28,9 +29,11 @@ void VerletList::build(const CellLinkedList &cells, const std::vector<Vecd> &pos
     const std::size_t n = positions.size();
     if (n >= std::numeric_limits<std::uint32_t>::max())
         throw InputError("too many particles for one Verlet list");
+    const Real radius = cutoff_ + skin_, radius_squared = radius * radius;
+    if (cells.cutoff() + cells.skin() < radius)
+        throw std::logic_error("Verlet list: the cell list's cells are too small for the cut-off plus skin");
     positions_ = &positions;
     ++builds_;
-    const Real radius = cutoff_ + skin_, radius_squared = radius * radius;
     const std::size_t blocks = (n + particles_per_block - 1) / particles_per_block;
     counts_.resize(n);
     block_candidates_.resize(std::max(blocks, block_candidates_.size()));
@@ -44,7 +47,7 @@ void VerletList::build(const CellLinkedList &cells, const std::vector<Vecd> &pos
         {
             const Vecd point = positions[i];
             const std::size_t before = buffer.size();
-            cells.forEachParticleNear(point, radius, [&](std::size_t j) {
+            cells.forEachParticleWithinReach(point, [&](std::size_t j) {
                 if (j != i && (point - positions[j]).squaredNorm() < radius_squared)
                     buffer.push_back(static_cast<std::uint32_t>(j));
             });
@@ -89,5 +92,20 @@ bool VerletList::needsRebuild(const std::vector<Vecd> &positions) const
             return moved;
         },
         [](bool a, bool b) { return a || b; });
+}
+
+Real VerletList::maxDisplacementSinceBuild(const std::vector<Vecd> &positions) const
+{
+    if (positions_ != &positions || positions.size() != positions_at_build_.size())
+        return std::numeric_limits<Real>::infinity();
+    const Real squared = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, positions.size(), 4096), Real(0),
+        [&](const tbb::blocked_range<std::size_t> &range, Real largest) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i)
+                largest = std::max(largest, (positions[i] - positions_at_build_[i]).squaredNorm());
+            return largest;
+        },
+        [](Real a, Real b) { return std::max(a, b); });
+    return std::sqrt(squared);
 }
 } // namespace bodyfit

@@ -20,9 +20,10 @@ class VerletList
     /** Throws InputError unless the cut-off is positive and the skin non-negative. */
     VerletList(Real cutoff, Real skin);
 
-    /** The candidates of every particle from a cell list built from `positions` (which must outlive
-     *  the list: every loop reads them), in the cell list's order, each particle's own in
-     *  parallel so the list does not depend on the threads. */
+    /** The candidates of every particle from a cell list just built from `positions` (which must
+     *  outlive the list: every loop reads them) whose cut-off plus skin covers this list's, in the
+     *  cell list's order, each particle's own in parallel so the list does not depend on the
+     *  threads. Throws std::logic_error for a cell list of a shorter reach. */
     void build(const CellLinkedList &cells, const std::vector<Vecd> &positions);
     /** The same from a cell list of the list's own over the domain, with cells half the cut-off
      *  plus skin wide, so that the search reaches two cells each way (a cell list made for the
@@ -31,6 +32,10 @@ class VerletList
     /** True before the first build, when the particles are not those of the build (another count)
      *  or some particle moved more than half the skin since. */
     bool needsRebuild(const std::vector<Vecd> &positions) const;
+
+    /** Largest distance any particle moved since the build; infinite before the first build or
+     *  for other particles. */
+    Real maxDisplacementSinceBuild(const std::vector<Vecd> &positions) const;
 
     /** Makes the next needsRebuild true: the particles were reordered, so indices changed. */
     void invalidate() { positions_at_build_.clear(); }

@@ -1,4 +1,4 @@
-// The neighbours of each particle within its own body, from the body's cell-linked list.
+// The neighbours of each particle within its own body, from the body's pair list or cell-linked list.
 // update() rebuilds the list after particles move (every relaxation step, every fluid
 // configuration update).
 #pragma once
@@ -16,11 +16,15 @@ class InnerRelation
     /** See SPHBody::sortParticlesByCell. */
     void sortParticlesByCell() { body_.sortParticlesByCell(); }
 
-    /** f(j, r_i - r_j, |r_i - r_j|) for every neighbour j of particle i. */
+    /** f(j, r_i - r_j, |r_i - r_j|) for every neighbour j of particle i, from the body's pair
+     *  list if it keeps one, else from its cells. */
     template <typename Function>
     void forEachNeighbor(std::size_t i, const Function &f) const
     {
-        body_.cellLinkedList().forEachNeighbor(body_.particles().positions()[i], i, f);
+        if (const VerletList *pairs = body_.pairList())
+            pairs->forEachNeighbor(i, f);
+        else
+            body_.cellLinkedList().forEachNeighbor(body_.particles().positions()[i], i, f);
     }
 
     SPHBody &body() const { return body_; }

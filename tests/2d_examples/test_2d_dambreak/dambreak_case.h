@@ -24,7 +24,7 @@ namespace po = boost::program_options;
 
 /** The memory --dry-run expects: the process without particles and the bytes per particle (fluid
  *  and wall), rounded up from the peak resident memory bench_fluid measures. */
-constexpr double base_bytes = 6.0e6, bytes_per_particle = 250.0;
+constexpr double base_bytes = 6.0e6, bytes_per_particle = 400.0;
 
 inline int run(int argc, char *argv[], const CaseSetup &setup, const CaseBounds &bounds)
 try
@@ -34,13 +34,14 @@ try
     defaults.output = "output/" + setup.name;
     CommandLine command_line("Dam break (Marrone et al. 2011): a water column H = 0.6 m high, 2H wide, collapsing "
                              "in a tank 5.366 H long (H/dx = --resolution).", defaults);
-    bool check = false, dry_run = false;
+    bool check = false, dry_run = false, cell_search = false;
     double end_time = setup.end_time, sample = 0.01;
     command_line.addOptions()                                                                           //
         ("check", po::bool_switch(&check), "exit 1 unless front, impact time and pressure plateaus meet the bounds") //
         ("dry-run", po::bool_switch(&dry_run), "print particle counts, memory and estimated steps, then exit") //
         ("end-time", po::value<double>(&end_time)->default_value(end_time), "end time, in t sqrt(g/H)") //
-        ("sample", po::value<double>(&sample)->default_value(sample), "output interval, in t sqrt(g/H)");
+        ("sample", po::value<double>(&sample)->default_value(sample), "output interval, in t sqrt(g/H)") //
+        ("cell-search", po::bool_switch(&cell_search), "the water's own neighbours from its cells in every loop, not from its pair list");
     if (!command_line.parse(argc, argv))
         return 0;
     const RunOptions &run = command_line.options();
@@ -71,6 +72,7 @@ try
     options.gravity = -geometry.g * Vecd::Unit(Dimensions - 1);
     options.reference_speed = geometry.frontSpeed();
     options.viscosity = false;
+    options.pair_list = !cell_search;
     FluidTimeStepper stepper(water_complex, options);
     ReduceDynamics<SurgeFront> surge_front(water, 0.0, 2.0 * dx);
     InteractionDynamics<PressureProbe> wall_pressure(sensors_water, "Pressure");

@@ -21,8 +21,10 @@ namespace owsc
 namespace po = boost::program_options;
 
 /** Particle-steps per second on 2 cores, for --dry-run's time: the 2-D case measured by bench_owsc,
- *  the 3-D fluid by bench_fluid_3d. */
-constexpr double steps_per_second = Dimensions == 2 ? 2.2e6 : 1.0e6;
+ *  the 3-D one by its smoke run (test_3d_owsc --resolution 2), rounded down. Bytes per particle
+ *  above the process's own, from the 3-D smoke run's peak, rounded up. */
+constexpr double steps_per_second = Dimensions == 2 ? 6.0e6 : 2.2e6;
+constexpr double bytes_per_particle = 650.0;
 
 struct CaseSetup
 {
@@ -241,7 +243,7 @@ try
                       << bodies.solidParticles() << " solid particles (flap "
                       << (bodies.flap() ? bodies.flap()->particles().size() : 0) << "), c0 = " << c0 << " m/s, piston stroke " << maker.stroke() << " m (k = " << maker.waveNumber()
                       << " 1/m, L = " << maker.wavelength() << " m), about " << std::llround(steps) << " acoustic steps to "
-                      << settings.end_time << " s per run, about " << (6.0e6 + 600.0 * particles) / 1e6 << " MB, about "
+                      << settings.end_time << " s per run, about " << (6.0e6 + bytes_per_particle * particles) / 1e6 << " MB, about "
                       << std::llround(steps * particles / steps_per_second / 60.0) << " min per run on 2 cores\n";
         if (dry_run)
             return 0;
