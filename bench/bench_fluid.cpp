@@ -59,6 +59,8 @@ Measurement runDamBreak(const CaseSetup &setup, int resolution, int threads, Rea
         water.keepPairList();
     InnerRelation water_inner(water);
     ContactRelation water_walls(water, {&bodies.walls});
+    if (pair_list)
+        water_walls.keepPairLists();
     ComplexRelation complex(water_inner, water_walls);
     const Real t_end = end_time * bodies.geometry.timeScale();
     Measurement m;
@@ -107,7 +109,10 @@ Measurement runDamBreak(const CaseSetup &setup, int resolution, int threads, Rea
             m.acoustic_steps += 1.0;
         }
         if (++advection_steps % 100 == 0)
-            timed(s["SPHBody::sortParticlesByCell"], [&] { water.sortParticlesByCell(); });
+            timed(s["SPHBody::sortParticlesByCell"], [&] {
+                water.sortParticlesByCell();
+                water_walls.update();
+            });
     }
     m.seconds = total.lap();
     return m;

@@ -235,6 +235,74 @@ TEST(Framework, ContactNeighboursMatchBruteForce)
     EXPECT_NE(inputErrorOf([&] { ContactRelation(water, {&coarse}); }).find("smoothing lengths"), std::string::npos);
 }
 
+TEST(Framework, ContactPairListsGiveTheCellSearchsPairsUntilEitherBodyIsRebuilt)
+{
+    const Real dx = 0.1;
+    SPHSystem system(BoundingBox(Vecd::Constant(-1.0), Vecd::Constant(1.0)), dx);
+    Vecd wall_upper = Vecd::Constant(0.5), piston_lower = Vecd::Constant(-0.3), piston_upper = Vecd::Constant(0.5);
+    wall_upper[0] = -0.3;
+    piston_lower[0] = 0.5, piston_upper[0] = 0.7;
+    FluidBody water(system, "water", boxBody(Vecd::Constant(-0.3), Vecd::Constant(0.5), dx));
+    SolidBody wall(system, "wall", boxBody(Vecd::Constant(-0.7), wall_upper, dx));
+    SolidBody piston(system, "piston", boxBody(piston_lower, piston_upper, dx));
+    for (SPHBody *body : std::vector<SPHBody *>{&water, &wall, &piston})
+        generateLatticeParticles(*body);
+    const Real skin = 0.2 * dx;
+    water.setNeighbourSkin(skin);
+    InnerRelation inner(water);
+    ContactRelation contact(water, {&wall, &piston});
+    contact.keepPairLists();
+    contact.update();
+    auto &positions = water.particles().positions();
+    const auto pairsOf = [&](std::size_t k, bool cells_only) {
+        std::set<std::pair<std::size_t, std::size_t>> pairs;
+        const auto &contact_positions = contact.contactBody(k).particles().positions();
+        for (std::size_t i = 0; i < positions.size(); ++i)
+        {
+            const auto add = [&](std::size_t j, const Vecd &displacement, Real distance) {
+                EXPECT_EQ(displacement, positions[i] - contact_positions[j]);
+                EXPECT_DOUBLE_EQ(distance, displacement.norm());
+                pairs.insert({i, j});
+            };
+            if (cells_only)
+                contact.contactBody(k).cellLinkedList().forEachNeighbor(positions[i], std::size_t(-1), add);
+            else
+                contact.forEachNeighbor(k, i, add);
+        }
+        return pairs;
+    };
+    // The water moves by less than the skin: the lists still hold every pair within the cut-off.
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        positions[i][i % Dimensions] += 0.9 * skin * std::sin(5.0 * i);
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+        EXPECT_TRUE(contact.readsPairList(k)) << "contact " << k;
+        EXPECT_EQ(pairsOf(k, false), pairsOf(k, true)) << "contact " << k;
+        EXPECT_GT(pairsOf(k, false).size(), 0u);
+    }
+    // The piston moves and rebuilds its own cell list: its pairs come from its cells at once,
+    // until the next update lists them again; the wall keeps its pair list.
+    for (Vecd &p : piston.particles().positions())
+        p[0] -= 0.5 * dx;
+    piston.updateCellLinkedList();
+    EXPECT_FALSE(contact.readsPairList(1));
+    EXPECT_EQ(pairsOf(1, false), pairsOf(1, true));
+    inner.update();
+    contact.update();
+    EXPECT_TRUE(contact.readsPairList(0));
+    EXPECT_TRUE(contact.readsPairList(1));
+    EXPECT_EQ(pairsOf(0, false), pairsOf(0, true));
+    EXPECT_EQ(pairsOf(1, false), pairsOf(1, true));
+    // Sorting the water changes its indices: the lists are not read until rebuilt.
+    water.sortParticlesByCell();
+    EXPECT_FALSE(contact.readsPairList(0));
+    EXPECT_EQ(pairsOf(0, false), pairsOf(0, true));
+    contact.update();
+    EXPECT_TRUE(contact.readsPairList(0));
+    EXPECT_EQ(pairsOf(0, false), pairsOf(0, true));
+    EXPECT_EQ(pairsOf(0, false).size(), bruteForcePairs(positions, wall.particles().positions(), water.kernel().cutoffRadius()));
+}
+
 namespace
 {
 /** Adds 1 to a counter; runs on whatever particles its executor gives it. */

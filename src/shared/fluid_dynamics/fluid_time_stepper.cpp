@@ -29,7 +29,11 @@ FluidTimeStepper::FluidTimeStepper(ComplexRelation &fluid_walls, const FluidTime
       acoustic_step_(fluid_, options.acoustic_cfl), health_check_(fluid_)
 {
     if (options.pair_list)
+    {
         fluid_.keepPairList();
+        complex_.contact().keepPairLists();
+        complex_.contact().update();
+    }
     if (options.viscosity)
         viscous_ = std::make_unique<InteractionDynamics<ViscousAcceleration>>(fluid_walls);
     if (options.transport_velocity_correction)
@@ -83,6 +87,7 @@ void FluidTimeStepper::advanceTo(Real end_time)
         if (options_.sort_every > 0 && statistics_.advection_steps % options_.sort_every == 0)
         {
             fluid_.sortParticlesByCell();
+            complex_.contact().update(); // the fluid's indices changed
             ++statistics_.list_builds;
         }
     }
