@@ -59,8 +59,8 @@ Measurement runDamBreak(const CaseSetup &setup, int resolution, int threads, Rea
         water.keepPairList();
     InnerRelation water_inner(water);
     ContactRelation water_walls(water, {&bodies.walls});
-    if (pair_list)
-        water_walls.keepPairLists();
+    if (pair_list) // as FluidTimeStepper keeps them, but without its rebuild within the advection step
+        water_walls.keepPairLists(0.5 * water.kernel().smoothingLength());
     ComplexRelation complex(water_inner, water_walls);
     const Real t_end = end_time * bodies.geometry.timeScale();
     Measurement m;

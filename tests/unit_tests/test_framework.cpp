@@ -251,7 +251,7 @@ TEST(Framework, ContactPairListsGiveTheCellSearchsPairsUntilEitherBodyIsRebuilt)
     water.setNeighbourSkin(skin);
     InnerRelation inner(water);
     ContactRelation contact(water, {&wall, &piston});
-    contact.keepPairLists();
+    contact.keepPairLists(skin);
     contact.update();
     auto &positions = water.particles().positions();
     const auto pairsOf = [&](std::size_t k, bool cells_only) {

@@ -20,10 +20,11 @@ ContactRelation::ContactRelation(SPHBody &body, const std::vector<SPHBody *> &co
     }
 }
 
-void ContactRelation::keepPairLists()
+void ContactRelation::keepPairLists(Real skin)
 {
     pair_lists_.clear();
-    const Real cutoff = body_.kernel().cutoffRadius(), skin = body_.cellLinkedList().skin();
+    pair_list_skin_ = skin;
+    const Real cutoff = body_.kernel().cutoffRadius();
     for (std::size_t k = 0; k < contacts_.size(); ++k)
         pair_lists_.emplace_back(cutoff, skin);
 }

@@ -44,9 +44,11 @@ class ContactRelation
         return !pair_lists_.empty() && pair_lists_[k].matches(body_.cellLinkedList(), contacts_[k]->cellLinkedList());
     }
 
-    /** Keeps a pair list per contact body from the next update() on, with the body's neighbour
-     *  skin (its cell list's). */
-    void keepPairLists();
+    /** Keeps a pair list per contact body from the next update() on, of the pairs within the
+     *  cut-off plus `skin`: they hold every pair within the cut-off until the body's particles have
+     *  moved `skin` from where they were at the update. */
+    void keepPairLists(Real skin);
+    Real pairListSkin() const { return pair_list_skin_; }
     /** Rebuilds the pair lists, if kept; call it after the body's own cell list was rebuilt. */
     void update();
     /** The same, around any point (an observer's, a probe's). */
@@ -62,6 +64,7 @@ class ContactRelation
     SPHBody &body_;
     std::vector<SPHBody *> contacts_;
     std::vector<ContactPairList> pair_lists_; // one per contact body, if kept
+    Real pair_list_skin_ = 0.0;
 };
 
 /** Inner and contact neighbours together, as most fluid dynamics need. */
