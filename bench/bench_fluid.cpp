@@ -59,8 +59,6 @@ Measurement runDamBreak(const CaseSetup &setup, int resolution, int threads, Rea
         water.keepPairList();
     InnerRelation water_inner(water);
     ContactRelation water_walls(water, {&bodies.walls});
-    if (pair_list) // as FluidTimeStepper keeps them, but without its rebuild within the advection step
-        water_walls.keepPairLists(0.5 * water.kernel().smoothingLength());
     ComplexRelation complex(water_inner, water_walls);
     const Real t_end = end_time * bodies.geometry.timeScale();
     Measurement m;
@@ -109,10 +107,7 @@ Measurement runDamBreak(const CaseSetup &setup, int resolution, int threads, Rea
             m.acoustic_steps += 1.0;
         }
         if (++advection_steps % 100 == 0)
-            timed(s["SPHBody::sortParticlesByCell"], [&] {
-                water.sortParticlesByCell();
-                water_walls.update();
-            });
+            timed(s["SPHBody::sortParticlesByCell"], [&] { water.sortParticlesByCell(); });
     }
     m.seconds = total.lap();
     return m;

@@ -2,7 +2,6 @@
 #include "fluid_input_checks.h"
 #include "lattice_gradient_consistency.h"
 
-#include <algorithm>
 #include <chrono>
 
 namespace bodyfit
@@ -30,16 +29,7 @@ FluidTimeStepper::FluidTimeStepper(ComplexRelation &fluid_walls, const FluidTime
       acoustic_step_(fluid_, options.acoustic_cfl), health_check_(fluid_)
 {
     if (options.pair_list)
-    {
         fluid_.keepPairList();
-        // Wall pairs are not held over the acoustic steps as the fluid's own are: a particle
-        // running into a wall must meet it within the step. Their skin is what the fastest
-        // particle covers in an advection step (twice the advection CFL in h); the steps below
-        // rebuild them should a particle come near that.
-        complex_.contact().keepPairLists(
-            std::max(fluid_.cellLinkedList().skin(), 2.0 * options_.advection_cfl * fluid_.kernel().smoothingLength()));
-        complex_.contact().update();
-    }
     if (options.viscosity)
         viscous_ = std::make_unique<InteractionDynamics<ViscousAcceleration>>(fluid_walls);
     if (options.transport_velocity_correction)
@@ -82,10 +72,6 @@ void FluidTimeStepper::advanceTo(Real end_time)
             // before that could carry a pair across the skin.
             if (skin > 0.0 && 2.0 * acoustic_step_.largestSpeed() * dt > fluid_.neighbourMoveAllowance())
                 rebuildNeighbourLists();
-            else if (const VerletList *pairs = fluid_.pairList())
-                if (pairs->maxDisplacementSinceBuild(fluid_.particles().positions()) + 2.0 * acoustic_step_.largestSpeed() * dt >
-                    complex_.contact().pairListSkin())
-                    complex_.contact().update();
             pressure_relaxation_.exec(dt);
             density_relaxation_.exec(dt);
             relaxation_time += dt;
@@ -97,7 +83,6 @@ void FluidTimeStepper::advanceTo(Real end_time)
         if (options_.sort_every > 0 && statistics_.advection_steps % options_.sort_every == 0)
         {
             fluid_.sortParticlesByCell();
-            complex_.contact().update(); // the fluid's indices changed
             ++statistics_.list_builds;
         }
     }

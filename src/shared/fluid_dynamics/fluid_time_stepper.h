@@ -36,9 +36,8 @@ struct FluidTimeStepperOptions
     // a fluid at rest settles at rho g H rather than about 3 % above it.
     bool lattice_gradient_normalisation = false;
     int sort_every = 100;                       // advection steps between sorting particles by cell (0: never)
-    // The fluid's pairs from pair lists built with its cell list (SPHBody::keepPairList, and
-    // ContactRelation::keepPairLists for the walls that do not move) rather than from cells;
-    // false searches the cells in every loop.
+    // The fluid's own pairs from a pair list built with its cell list (SPHBody::keepPairList)
+    // rather than from its cells; false searches the cells in every loop.
     bool pair_list = true;
 };
 

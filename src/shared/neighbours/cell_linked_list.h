@@ -96,8 +96,6 @@ class CellLinkedList
      *  lie in cells that are not neighbours. Always true without a skin. */
     bool needsRebuild() const { return skin_ <= 0.0 || maxDisplacementSinceBuild() > skin_; }
 
-    /** The positions of the last build (read in every loop); null before the first. */
-    const std::vector<Vecd> *positions() const { return positions_; }
     /** Particle indices in cell order, as of the last build. */
     const std::vector<std::uint32_t> &particlesInCellOrder() const { return sorted_particles_; }
     Real cutoff() const { return cutoff_; }

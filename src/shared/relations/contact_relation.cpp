@@ -20,24 +20,6 @@ ContactRelation::ContactRelation(SPHBody &body, const std::vector<SPHBody *> &co
     }
 }
 
-void ContactRelation::keepPairLists(Real skin)
-{
-    pair_lists_.clear();
-    pair_list_skin_ = skin;
-    const Real cutoff = body_.kernel().cutoffRadius();
-    for (std::size_t k = 0; k < contacts_.size(); ++k)
-        pair_lists_.emplace_back(cutoff, skin);
-}
-
-void ContactRelation::update()
-{
-    // Every list, a moving body's too: deciding from the past which bodies move would make the
-    // pairs depend on what happened before, and a resumed run would not repeat a straight one.
-    const std::vector<Vecd> &positions = body_.particles().positions();
-    for (std::size_t k = 0; k < pair_lists_.size(); ++k)
-        pair_lists_[k].build(positions, body_.cellLinkedList(), contacts_[k]->cellLinkedList());
-}
-
 ComplexRelation::ComplexRelation(InnerRelation &inner, ContactRelation &contact) : inner_(inner), contact_(contact)
 {
     if (&inner.body() != &contact.body())
