@@ -107,14 +107,27 @@ TEST(Framework, ParticleVariablesOfEveryTypeFollowReordering)
     EXPECT_FALSE(particles.isOutput("Tag"));
 }
 
+namespace
+{
+/** A lattice block of spacing 0.1 in a domain twice its size, its cell list with a skin of 0.2 dx. */
+struct BlockWithSkin
+{
+    static constexpr Real dx = 0.1, skin = 0.2 * dx;
+    SPHSystem system{BoundingBox(Vecd::Constant(-1.0), Vecd::Constant(1.0)), dx};
+    SPHBody body{system, "block", boxBody(Vecd::Constant(-0.5), Vecd::Constant(0.5), dx)};
+    BlockWithSkin()
+    {
+        generateLatticeParticles(body);
+        body.setNeighbourSkin(skin);
+    }
+};
+} // namespace
+
 TEST(Framework, NeighboursAreFoundFromCurrentPositionsWithinTheSkin)
 {
-    const Real dx = 0.1;
-    SPHSystem system(BoundingBox(Vecd::Constant(-1.0), Vecd::Constant(1.0)), dx);
-    SPHBody body(system, "block", boxBody(Vecd::Constant(-0.5), Vecd::Constant(0.5), dx));
-    generateLatticeParticles(body);
-    const Real skin = 0.2 * dx;
-    body.setNeighbourSkin(skin);
+    BlockWithSkin block;
+    SPHBody &body = block.body;
+    const Real skin = block.skin;
     InnerRelation inner(body);
     auto &positions = body.particles().positions();
     // Move every particle by less than the skin: the list is not rebuilt, yet every pair the loop
@@ -137,12 +150,9 @@ TEST(Framework, NeighboursAreFoundFromCurrentPositionsWithinTheSkin)
 
 TEST(Framework, APairListGivesTheCellSearchsPairsAndFollowsSortingAndRemoval)
 {
-    const Real dx = 0.1;
-    SPHSystem system(BoundingBox(Vecd::Constant(-1.0), Vecd::Constant(1.0)), dx);
-    SPHBody body(system, "block", boxBody(Vecd::Constant(-0.5), Vecd::Constant(0.5), dx));
-    generateLatticeParticles(body);
-    const Real skin = 0.2 * dx;
-    body.setNeighbourSkin(skin);
+    BlockWithSkin block;
+    SPHBody &body = block.body;
+    const Real skin = block.skin;
     body.keepPairList();
     InnerRelation inner(body);
     ASSERT_NE(body.pairList(), nullptr);

@@ -67,19 +67,23 @@ void CellLinkedList::build(const std::vector<Vecd> &positions)
         positions_at_build_ = positions;
 }
 
-Real CellLinkedList::maxDisplacementSinceBuild() const
+Real largestDisplacement(const std::vector<Vecd> &now, const std::vector<Vecd> &before)
 {
-    if (!positions_ || positions_->size() != positions_at_build_.size())
+    if (now.size() != before.size())
         return std::numeric_limits<Real>::infinity();
-    const std::vector<Vecd> &now = *positions_;
     const Real squared = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, now.size(), 4096), Real(0),
         [&](const tbb::blocked_range<std::size_t> &range, Real largest) {
             for (std::size_t i = range.begin(); i != range.end(); ++i)
-                largest = std::max(largest, (now[i] - positions_at_build_[i]).squaredNorm());
+                largest = std::max(largest, (now[i] - before[i]).squaredNorm());
             return largest;
         },
         [](Real a, Real b) { return std::max(a, b); });
     return std::sqrt(squared);
+}
+
+Real CellLinkedList::maxDisplacementSinceBuild() const
+{
+    return positions_ ? largestDisplacement(*positions_, positions_at_build_) : std::numeric_limits<Real>::infinity();
 }
 } // namespace bodyfit

@@ -19,6 +19,9 @@
 
 namespace bodyfit
 {
+/** The largest |now_i - before_i| (in parallel); infinite when the two differ in length. */
+Real largestDisplacement(const std::vector<Vecd> &now, const std::vector<Vecd> &before);
+
 class CellLinkedList
 {
   public:

@@ -96,16 +96,7 @@ bool VerletList::needsRebuild(const std::vector<Vecd> &positions) const
 
 Real VerletList::maxDisplacementSinceBuild(const std::vector<Vecd> &positions) const
 {
-    if (positions_ != &positions || positions.size() != positions_at_build_.size())
-        return std::numeric_limits<Real>::infinity();
-    const Real squared = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, positions.size(), 4096), Real(0),
-        [&](const tbb::blocked_range<std::size_t> &range, Real largest) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i)
-                largest = std::max(largest, (positions[i] - positions_at_build_[i]).squaredNorm());
-            return largest;
-        },
-        [](Real a, Real b) { return std::max(a, b); });
-    return std::sqrt(squared);
+    return positions_ == &positions ? largestDisplacement(positions, positions_at_build_)
+                                    : std::numeric_limits<Real>::infinity();
 }
 } // namespace bodyfit
