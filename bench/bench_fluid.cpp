@@ -2,8 +2,9 @@
 // by default) run with 1 and 2 threads. Reports acoustic particle-steps per second (all particles,
 // fluid and wall, times acoustic steps, over the wall time of the steps), peak resident bytes per
 // particle, and the share of the time each dynamics class takes. The steps are FluidTimeStepper's
-// (same classes, same order, no skin, the fluid's pair list unless --cells) with each exec timed; --stepper runs FluidTimeStepper itself
-// instead, untimed per class, to show the timing costs nothing.
+// (same classes, same order, no skin, the fluid's pair list unless --cells) with each exec timed;
+// --stepper runs FluidTimeStepper itself instead, untimed per class, to show the timing costs
+// nothing.
 #include "dambreak_setup.h"
 #include "density_relaxation.h"
 #include "density_summation.h"

@@ -49,7 +49,7 @@ void SPHBody::keepPairList()
 {
     pair_list_.emplace(kernel_.cutoffRadius(), cell_list_.skin());
     if (cell_list_.builds() > 0)
-        updateCellLinkedList();
+        updateNeighbourLists();
 }
 
 bool SPHBody::neighboursNeedRebuild() const
@@ -89,6 +89,13 @@ void SPHBody::updateCellLinkedList()
         particles_lost_ += outside;
     }
     cell_list_.build(particles_.positions());
+    if (pair_list_ && outside > 0)
+        pair_list_->build(cell_list_, particles_.positions());
+}
+
+void SPHBody::updateNeighbourLists()
+{
+    updateCellLinkedList();
     if (pair_list_)
         pair_list_->build(cell_list_, particles_.positions());
 }

@@ -65,7 +65,7 @@ class SPHBody
      *  rebuilt whenever the particles move. */
     void setNeighbourSkin(Real skin);
     /** Keeps a list of the body's own pairs within the cut-off plus the neighbour skin (a Verlet
-     *  list), rebuilt with the cell-linked list; inner relations then loop over it instead of the
+     *  list), rebuilt by updateNeighbourLists; inner relations then loop over it instead of the
      *  cells: half the candidates, all of them in one contiguous run per particle. */
     void keepPairList();
     /** The body's own pairs if it keeps them (keepPairList), else null. */
@@ -80,8 +80,11 @@ class SPHBody
     CellLinkedList &cellLinkedList() { return cell_list_; }
     const CellLinkedList &cellLinkedList() const { return cell_list_; }
     /** Removes the particles that have left the system's domain (counted in particlesLost()),
-     *  then bins the rest. Called by relations after the particles moved. */
+     *  then bins the rest; the pair list, if kept, is rebuilt only when indices changed (it has
+     *  its own criterion for motion). Enough for probes that read the cells. */
     void updateCellLinkedList();
+    /** The cell list and the pair list, if kept: what relations call after the particles moved. */
+    void updateNeighbourLists();
     /** Particles removed because they left the domain, since the body was made. */
     std::size_t particlesLost() const { return particles_lost_; }
     /** Reorders every particle variable into cell order, so that particles close in space are

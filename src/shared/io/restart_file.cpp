@@ -367,7 +367,7 @@ RestartState readRestartFile(const std::string &path, SPHSystem &system)
         applyVariables<Real>(data[b], particles);
         applyVariables<Vecd>(data[b], particles);
         applyVariables<Matd>(data[b], particles);
-        bodies[b]->updateCellLinkedList();
+        bodies[b]->updateNeighbourLists();
     }
     return state;
 }

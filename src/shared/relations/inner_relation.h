@@ -12,7 +12,7 @@ class InnerRelation
   public:
     explicit InnerRelation(SPHBody &body) : body_(body) { update(); }
 
-    void update() { body_.updateCellLinkedList(); }
+    void update() { body_.updateNeighbourLists(); }
     /** See SPHBody::sortParticlesByCell. */
     void sortParticlesByCell() { body_.sortParticlesByCell(); }
 
