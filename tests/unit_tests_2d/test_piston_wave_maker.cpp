@@ -2,6 +2,7 @@
 // relation's root and Biesel's piston stroke, against values worked by hand, and the piston's
 // velocity and acceleration as the derivatives of its displacement.
 #include "piston_wave_maker.h"
+#include "wave_height_calibration.h"
 #include "bodyfit_error.h"
 
 #include <gtest/gtest.h>
@@ -56,4 +57,46 @@ TEST(PistonWaveMaker, VelocityAndAccelerationAreTheDisplacementsDerivatives)
         // After the ramp, the full amplitude S/2 at a quarter period.
         EXPECT_NEAR(maker.motion(1.0 + 4.5).displacement[0], 0.5 * maker.stroke(), 1e-12);
     }
+}
+
+TEST(PistonWaveMaker, TheStrokeGainScalesBieselsStroke)
+{
+    PistonWaveMakerSettings settings;
+    settings.wave_height = 0.2, settings.period = 2.0, settings.depth = 0.691;
+    const Real biesel = PistonWaveMaker(settings).stroke();
+    settings.stroke_gain = 1.25;
+    EXPECT_DOUBLE_EQ(PistonWaveMaker(settings).stroke(), 1.25 * biesel);
+    for (const Real bad : {Real(0.0), Real(-1.0), Real(NAN)})
+    {
+        settings.stroke_gain = bad;
+        EXPECT_THROW(PistonWaveMaker{settings}, InputError);
+    }
+}
+
+TEST(WaveHeightCalibration, FindsTheGainOfASaturatingResponse)
+{
+    // A tank that loses a fifth of the linear height, and more for steeper waves:
+    // h(g) = 0.16 g / (1 + 0.1 (g - 1)); h = 0.2 at g = 0.18 / 0.14 = 1.2857.
+    std::vector<Real> asked;
+    const auto tank = [&](Real gain) {
+        asked.push_back(gain);
+        return 0.16 * gain / (1.0 + 0.1 * (gain - 1.0));
+    };
+    const WaveHeightCalibration c = calibrateWaveHeight(0.2, tank, 0.005);
+    ASSERT_TRUE(c.converged);
+    EXPECT_EQ(asked.front(), 1.0); // linear theory's stroke first
+    EXPECT_EQ(c.runs.size(), asked.size());
+    EXPECT_LE(c.runs.size(), 3u); // proportional, then one secant step
+    EXPECT_NEAR(c.runs.back().height, 0.2, 0.2 * 0.005);
+    EXPECT_NEAR(c.gain, 0.18 / 0.14, 0.01);
+    // Linear theory already right: one run.
+    EXPECT_EQ(calibrateWaveHeight(0.2, [](Real gain) { return 0.2 * gain; }).runs.size(), 1u);
+}
+
+TEST(WaveHeightCalibration, RefusesAWaveTheMakerCannotMake)
+{
+    EXPECT_THROW(calibrateWaveHeight(0.2, [](Real gain) { return 0.01 * gain; }), std::runtime_error);
+    EXPECT_THROW(calibrateWaveHeight(0.2, [](Real) { return NAN; }), std::runtime_error);
+    EXPECT_THROW(calibrateWaveHeight(0.2, [](Real) { return 0.0; }), std::runtime_error);
+    EXPECT_THROW(calibrateWaveHeight(-0.2, [](Real gain) { return gain; }), InputError);
 }

@@ -31,9 +31,11 @@ PistonWaveMaker::PistonWaveMaker(const PistonWaveMakerSettings &settings) : sett
         throw InputError("wave maker: the wave period must be positive and finite");
     if (!(settings.wave_height >= 0.0) || !std::isfinite(settings.wave_height))
         throw InputError("wave maker: the wave height must be non-negative and finite");
+    if (!(settings.stroke_gain > 0.0) || !std::isfinite(settings.stroke_gain))
+        throw InputError("wave maker: the stroke gain must be positive and finite");
     omega_ = 2.0 * M_PI / settings.period;
     k_ = bodyfit::waveNumber(omega_, settings.depth, settings.g);
-    stroke_ = settings.wave_height / heightToStroke();
+    stroke_ = settings.stroke_gain * settings.wave_height / heightToStroke();
 }
 
 Real PistonWaveMaker::wavelength() const { return 2.0 * M_PI / k_; }

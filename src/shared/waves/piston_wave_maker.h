@@ -2,7 +2,8 @@
 // relation omega^2 = g k tanh(k h), and the piston stroke S that makes waves of height H in
 // depth h (Biesel's transfer function H / S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh)). The piston
 // moves as X(t) = (S/2) sin(omega (t - start)) from `start`, optionally ramped in smoothly over
-// the first period.
+// the first period. A stroke gain scales Biesel's stroke, for a stroke calibrated against the
+// height a run actually makes (wave_height_calibration.h).
 #pragma once
 
 #include "prescribed_motion.h"
@@ -21,18 +22,20 @@ struct PistonWaveMakerSettings
     Real g = 9.81;
     Real start = 0.0;       // s, the piston is at rest before
     bool ramp = false;      // ramp the stroke in over the first period
+    Real stroke_gain = 1.0; // the stroke is Biesel's times this
 };
 
 class PistonWaveMaker
 {
   public:
-    /** Throws InputError for a non-positive period or depth or a negative height. */
+    /** Throws InputError for a non-positive period or depth, a negative height or a
+     *  non-positive stroke gain. */
     explicit PistonWaveMaker(const PistonWaveMakerSettings &settings);
 
     Real waveNumber() const { return k_; }
     Real wavelength() const;
     Real angularFrequency() const { return omega_; }
-    /** Full stroke S (twice the amplitude of X). */
+    /** Full stroke S (twice the amplitude of X): Biesel's times the stroke gain. */
     Real stroke() const { return stroke_; }
     /** Biesel's H / S at this wave number and depth. */
     Real heightToStroke() const;

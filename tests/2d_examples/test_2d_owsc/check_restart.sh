@@ -9,7 +9,7 @@ set -eu
 program=$1 folder=$2
 resume_time=1.6
 rm -rf "$folder" && mkdir -p "$folder"
-common=(--resolution 3 --initial lattice --threads 2)
+common=(--resolution 3 --initial lattice --stroke biesel --threads 2)
 "$program" "${common[@]}" --end-time $resume_time --restart-interval 0.4 --output "$folder/resumed" > "$folder/first.log"
 "$program" "${common[@]}" --end-time 2.4 --resume --output "$folder/resumed" > "$folder/resumed.log"
 "$program" "${common[@]}" --end-time 2.4 --output "$folder/straight" > "$folder/straight.log"

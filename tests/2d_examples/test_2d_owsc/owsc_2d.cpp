@@ -5,4 +5,4 @@
 #include "owsc_checks.h"
 #include "owsc_case.h"
 
-int main(int argc, char *argv[]) { return owsc::run(argc, argv, {"test_2d_owsc", 4, 13.0}); }
+int main(int argc, char *argv[]) { return owsc::run(argc, argv, {"test_2d_owsc", 4, 13.0, "calibrated"}); }

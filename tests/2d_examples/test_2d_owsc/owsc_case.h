@@ -9,6 +9,7 @@
 #include "owsc_analysis.h"
 #include "owsc_checks.h"
 #include "owsc_simulation.h"
+#include "owsc_wave_calibration.h"
 #include "svg_plot.h"
 
 #include <algorithm>
@@ -31,6 +32,7 @@ struct CaseSetup
     std::string name;
     int resolution; // particles across the flap's thickness (4: dx = 0.03 m, the paper's)
     double end_time;
+    std::string stroke; // the default of --stroke
 };
 
 struct RunFigures
@@ -48,7 +50,7 @@ inline RunFigures figuresOf(const OwscRecord &r, const RunSettings &s, std::size
     const Real omega = 2.0 * M_PI / s.period, g = OwscGeometry::g;
     // Whole periods after the first wave has passed: at the group velocity of the shallowest
     // depth on the way, plus one period.
-    const Real wp04_from = s.settle + 3.99 / groupVelocity(omega, OwscGeometry::depth, g) + s.period;
+    const Real wp04_from = wp04From(s);
     const Real flap_depth = OwscGeometry::depth - OwscGeometry::bed(OwscGeometry::flap_front);
     const Real flap_from = s.settle + OwscGeometry::flap_front / groupVelocity(omega, flap_depth, g) + s.period;
     const Real wp00_from = s.settle + maker_probe_x / groupVelocity(omega, OwscGeometry::depth, g) + s.period;
@@ -137,9 +139,14 @@ inline bool checkFigures(const std::map<std::string, RunFigures> &figures, const
                                                    std::to_string(f.largest_angle) + " deg, bound " + std::to_string(at_rest) + ")");
             continue;
         }
-        // The piston makes the wave linear theory asks for (Biesel's stroke is exact to first
-        // order in H / L; 10 % covers the second-order terms and the near-field), at its period.
-        expect(std::abs(f.wp00.height / s.wave_height - 1.0) <= 0.10, kind + ": WP00 height within 10 % of " + std::to_string(s.wave_height) + " m");
+        // The bound at WP04, with the stroke calibrated there in the empty tank (the flap's
+        // reflection is what the 10 % leaves room for). With Biesel's stroke, the piston makes
+        // the wave linear theory asks for: exact to first order in H / L, 10 % for the
+        // second-order terms and the near field.
+        if (s.calibrated_stroke)
+            expect(std::abs(f.wp04.height / s.wave_height - 1.0) <= 0.10, kind + ": WP04 height within 10 % of " + std::to_string(s.wave_height) + " m");
+        else if (std::abs(s.stroke_gain - 1.0) < 1e-12)
+            expect(std::abs(f.wp00.height / s.wave_height - 1.0) <= 0.10, kind + ": WP00 height within 10 % of " + std::to_string(s.wave_height) + " m");
         expect(std::abs(f.wp04.period / s.period - 1.0) <= 0.02, kind + ": WP04 period within 2 % of " + std::to_string(s.period) + " s");
         // A forced flap swings at the forcing period, and visibly; 5 %, as CI's window holds
         // only the first periods after the waves reach the flap, while its free response (at
@@ -159,7 +166,7 @@ try
     CommandLine command_line("OWSC: regular waves (H = 0.2 m, T = 2 s) on a hinged flap in Wei et al.'s wave tank "
                              "(--resolution: particles across the flap's 0.12 m; 4 is dx = 0.03 m).", defaults);
     bool check = false, dry_run = false, regenerate = false, no_flap = false, allow_thin_flap = false;
-    std::string initial = "both", inertia_about = "centre";
+    std::string initial = "both", inertia_about = "centre", stroke = setup.stroke;
     RunSettings settings;
     settings.end_time = setup.end_time;
     double c0_factor = 10.0;
@@ -184,12 +191,15 @@ try
          "seconds between restart files <output>/<case>_<initial>.restart (0: none)")                     //
         ("resume", po::bool_switch(&settings.resume), "continue each run from its restart file")          //
         ("ramp", po::bool_switch(&settings.ramp), "ramp the piston's stroke in over the first period")          //
+        ("stroke", po::value(&stroke)->default_value(stroke),
+         "the piston's stroke: calibrated (empty-tank runs until WP04 sees --wave-height), biesel (linear theory's), "
+         "or a number (Biesel's times it)")                                                                   //
         ("inertia-about", po::value(&inertia_about)->default_value(inertia_about),
          "the axis the flap's 1.84 kg m^2 is about: centre (of mass, at the flap's centroid) or hinge")        //
         ("pto-damping", po::value(&settings.flap.damping)->default_value(0.0), "linear damping on the hinge, N m s") //
         ("c0-factor", po::value(&c0_factor)->default_value(c0_factor), "c0 / sqrt(g depth)")                   //
         ("relax-steps", po::value(&fitting.relax_steps)->default_value(fitting.relax_steps), "relaxation steps of the body-fitted particles") //
-        ("regenerate", po::bool_switch(&regenerate), "relax the body-fitted particles again even if their files exist");
+        ("regenerate", po::bool_switch(&regenerate), "relax the body-fitted particles and calibrate the stroke again even if their files exist");
     if (!command_line.parse(argc, argv))
         return 0;
     const RunOptions &run = command_line.options();
@@ -208,12 +218,28 @@ try
         throw InputError("--end-time must exceed --settle >= 0, --sample be in (0, --end-time], --relax-steps, --snapshot-interval and --restart-interval >= 0");
     hingedFlap(settings.flap); // the mass properties, before anything runs
 
+    settings.calibrated_stroke = stroke == "calibrated" && settings.wave_height > 0.0;
+    if (stroke != "calibrated" && stroke != "biesel")
+    {
+        char *end = nullptr;
+        settings.stroke_gain = std::strtod(stroke.c_str(), &end);
+        if (end == stroke.c_str() || *end != '\0' || !(settings.stroke_gain > 0.0) || !std::isfinite(settings.stroke_gain))
+            throw InputError("--stroke must be calibrated, biesel or a positive number (Biesel's stroke times it), not '" + stroke + "'");
+    }
+
     const OwscGeometry geometry(OwscGeometry::flap_thickness / run.resolution, !no_flap);
     PistonWaveMakerSettings wave;
     wave.wave_height = settings.wave_height, wave.period = settings.period, wave.depth = geometry.depth;
-    const PistonWaveMaker maker(wave);
-    requireMakeableWave(geometry, maker, settings.wave_height);
+    wave.stroke_gain = settings.stroke_gain;
+    requireMakeableWave(geometry, PistonWaveMaker(wave));
     const Real c0 = c0_factor * std::sqrt(geometry.g * geometry.depth);
+    if (settings.calibrated_stroke && !dry_run)
+    {
+        settings.stroke_gain = wave.stroke_gain =
+            calibratedStrokeGain(settings, geometry.dx, c0, run.threads, run.output, regenerate);
+        requireMakeableWave(geometry, PistonWaveMaker(wave));
+    }
+    const PistonWaveMaker maker(wave);
 
     std::vector<InitialParticles> kinds;
     if (initial != "fitted")
@@ -241,7 +267,8 @@ try
         if (kind == kinds.front())
             std::cout << setup.name << ": dx = " << geometry.dx << " m, " << bodies.water.particles().size() << " water and "
                       << bodies.solidParticles() << " solid particles (flap "
-                      << (bodies.flap() ? bodies.flap()->particles().size() : 0) << "), c0 = " << c0 << " m/s, piston stroke " << maker.stroke() << " m (k = " << maker.waveNumber()
+                      << (bodies.flap() ? bodies.flap()->particles().size() : 0) << "), c0 = " << c0 << " m/s, piston stroke " << maker.stroke() << " m (Biesel's times "
+                      << settings.stroke_gain << (settings.calibrated_stroke ? ", calibrated" : "") << "; k = " << maker.waveNumber()
                       << " 1/m, L = " << maker.wavelength() << " m), about " << std::llround(steps) << " acoustic steps to "
                       << settings.end_time << " s per run, about " << (6.0e6 + bytes_per_particle * particles) / 1e6 << " MB, about "
                       << std::llround(steps * particles / steps_per_second / 60.0) << " min per run on 2 cores\n";

@@ -13,9 +13,10 @@ struct RunFigures;
 
 /** A wave the maker cannot make: a stroke that would pull the piston off the floor behind it,
  *  or a wave that breaks before the flap (Miche's steepness limit H = 0.142 L tanh(kh), and the
- *  depth limit H = 0.78 h, at the flap's depth). */
-inline void requireMakeableWave(const OwscGeometry &g, const PistonWaveMaker &maker, Real wave_height)
+ *  depth limit H = 0.78 h, at the flap's depth), for the height linear theory gives the stroke. */
+inline void requireMakeableWave(const OwscGeometry &g, const PistonWaveMaker &maker)
 {
+    const Real wave_height = maker.stroke() * maker.heightToStroke();
     const Real reach = g.piston_x - g.origin_x;
     if (0.5 * maker.stroke() > reach)
         throw InputError("wave maker: a stroke of " + std::to_string(maker.stroke()) + " m moves the piston " +

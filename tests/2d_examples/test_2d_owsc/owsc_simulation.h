@@ -46,6 +46,8 @@ struct RunSettings
     Real settle = 1.0, end_time = 13.0, sample = 0.02; // s
     Real wave_height = 0.2, period = 2.0;
     bool ramp = false;
+    Real stroke_gain = 1.0;          // the piston's stroke is Biesel's times this
+    bool calibrated_stroke = false;  // stroke_gain from the empty tank (owsc_wave_calibration.h)
     Real beach_rate = 5.0, settle_rate = 10.0; // 1/s, damping of the beach and of the settling water
     Real snapshot_interval = 0.0;              // s between VTP snapshots (0: none)
     Real restart_interval = 0.0;               // s between restart files (0: none)
@@ -151,7 +153,7 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
 
     PistonWaveMakerSettings wave;
     wave.wave_height = settings.wave_height, wave.period = settings.period, wave.depth = g.depth, wave.g = g.g;
-    wave.start = settings.settle, wave.ramp = settings.ramp;
+    wave.start = settings.settle, wave.ramp = settings.ramp, wave.stroke_gain = settings.stroke_gain;
     const PistonWaveMaker maker(wave);
     BodyPartByParticle plate(bodies.piston, "Plate", everywhere);
     SimpleDynamics<PrescribedMotion> piston_motion(plate, maker.motionFunction());

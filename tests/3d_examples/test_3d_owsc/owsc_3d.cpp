@@ -5,4 +5,4 @@
 #include "bodyfit.h"
 #include "owsc_case.h"
 
-int main(int argc, char *argv[]) { return owsc::run(argc, argv, {"test_3d_owsc", 3, 13.0}); }
+int main(int argc, char *argv[]) { return owsc::run(argc, argv, {"test_3d_owsc", 3, 13.0, "biesel"}); }
