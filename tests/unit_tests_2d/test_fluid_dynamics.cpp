@@ -6,6 +6,7 @@
 #include "lattice_gradient_consistency.h"
 #include "lattice_generator.h"
 #include "pressure_relaxation.h"
+#include "riemann_solver.h"
 #include "rigid_solid.h"
 
 #include <gtest/gtest.h>
@@ -130,4 +131,22 @@ TEST(FluidDynamics, TimeStepsMatchHandComputedValues)
     vel[3].setZero();
     EXPECT_NEAR(advection.exec(), 0.25 * 0.13 / 1.0, 1e-14); // the reference speed
     EXPECT_THROW(AcousticTimeStep(c.water, 1.5), InputError);
+}
+
+TEST(FluidDynamics, RiemannDissipationLimitedAndUnlimited)
+{
+    // rho0 c0 = 1000 * 20: the limiter 3 max(u, 0) / c0, capped at 1.
+    const WeaklyCompressibleFluid water("water", 1000.0, 20.0, 1e-3);
+    const AcousticRiemannSolver limited(water), unlimited(water, false);
+    for (const Real u : {1e-4, 0.01, 1.0, 10.0})
+    {
+        EXPECT_NEAR(limited.dissipativePressureJump(u), 2e4 * u * std::min(3.0 * u / 20.0, 1.0), 1e-9 * 2e4 * u);
+        EXPECT_DOUBLE_EQ(unlimited.dissipativePressureJump(u), 2e4 * u);
+        // Particles moving apart: no dissipation when limited, the linear one unlimited.
+        EXPECT_EQ(limited.dissipativePressureJump(-u), 0.0);
+        EXPECT_DOUBLE_EQ(unlimited.dissipativePressureJump(-u), -2e4 * u);
+    }
+    // The velocity jump from a pressure jump is the same either way.
+    EXPECT_DOUBLE_EQ(limited.dissipativeVelocityJump(500.0), unlimited.dissipativeVelocityJump(500.0));
+    EXPECT_DOUBLE_EQ(limited.dissipativeVelocityJump(500.0), 500.0 / 2e4);
 }

@@ -3,7 +3,8 @@
 // particle's velocity mirrors the fluid's about its own), and the velocity jump's dissipation
 // becomes the acceleration the next first half starts from. The density then completes the step.
 // gradient_scale multiplies the velocity divergence: the first half's pressure-term scale, so
-// that the pressure forces' work stays what the elastic energy loses.
+// that the pressure forces' work stays what the elastic energy loses. limited_dissipation: the
+// Riemann solver's limiter on the velocity jump's dissipation (AcousticRiemannSolver).
 #pragma once
 
 #include "fluid_wall_dynamics.h"
@@ -14,8 +15,9 @@ namespace bodyfit
 class DensityRelaxationRiemann : public FluidWallDynamics
 {
   public:
-    explicit DensityRelaxationRiemann(ComplexRelation &complex, Real gradient_scale = 1.0)
-        : FluidWallDynamics(complex, "DensityRelaxationRiemann"), riemann_(fluid_), gradient_scale_(gradient_scale),
+    explicit DensityRelaxationRiemann(ComplexRelation &complex, Real gradient_scale = 1.0, bool limited_dissipation = true)
+        : FluidWallDynamics(complex, "DensityRelaxationRiemann"), riemann_(fluid_, limited_dissipation),
+          gradient_scale_(gradient_scale),
           rho_(particles_.getVariable<Real>("Density", "DensityRelaxationRiemann")),
           drho_dt_(particles_.getVariable<Real>("DensityChangeRate", "DensityRelaxationRiemann")),
           mass_(particles_.getVariable<Real>("Mass", "DensityRelaxationRiemann")), volume_(particles_.volumes()),

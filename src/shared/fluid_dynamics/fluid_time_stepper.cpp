@@ -24,7 +24,7 @@ FluidTimeStepper::FluidTimeStepper(ComplexRelation &fluid_walls, const FluidTime
                           ? 1.0 / latticeGradientConsistency(fluid_.kernel(), fluid_.dx())
                           : 1.0),
       gravity_(fluid_, options.gravity), density_summation_(fluid_walls),
-      pressure_relaxation_(fluid_walls, gradient_scale_), density_relaxation_(fluid_walls, gradient_scale_),
+      pressure_relaxation_(fluid_walls, gradient_scale_), density_relaxation_(fluid_walls, gradient_scale_, options.riemann_limiter),
       advection_step_(fluid_, options.reference_speed, options.advection_cfl),
       acoustic_step_(fluid_, options.acoustic_cfl), health_check_(fluid_)
 {

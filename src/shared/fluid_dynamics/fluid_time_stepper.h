@@ -35,6 +35,10 @@ struct FluidTimeStepperOptions
     // Divide the pressure term and the velocity divergence by latticeGradientConsistency, so that
     // a fluid at rest settles at rho g H rather than about 3 % above it.
     bool lattice_gradient_normalisation = false;
+    // The Riemann solver's limiter on the velocity jump's dissipation, as SPHinXsys's fluid cases
+    // have it; false dissipates linearly in the jump, which a fluid settling to rest needs (the
+    // limited form leaves its particle noise undamped, and for some arrangements it grows).
+    bool riemann_limiter = true;
     int sort_every = 100;                       // advection steps between sorting particles by cell (0: never)
     // The fluid's own pairs from a pair list built with its cell list (SPHBody::keepPairList)
     // rather than from its cells; false searches the cells in every loop.

@@ -3,6 +3,10 @@ target_link_libraries(test_2d_hydrostatic_tank PRIVATE bodyfit2d)
 # The settled state (--check, bounds in hydrostatic_tank.h), 2-D at H/dx = 40 for the 20 s the issue asks (10 s damped).
 add_test(NAME hydrostatic_tank_2d_check COMMAND test_2d_hydrostatic_tank --check --output ${CMAKE_CURRENT_BINARY_DIR}/check)
 set_tests_properties(hydrostatic_tank_2d_check PROPERTIES LABELS "case;fluid" TIMEOUT 600)
+# Another arrangement of the relaxed start (seed 3), which the limited Riemann dissipation let
+# grow spurious motion after the damping.
+add_test(NAME hydrostatic_tank_2d_check_seed3 COMMAND test_2d_hydrostatic_tank --check --seed 3 --output ${CMAKE_CURRENT_BINARY_DIR}/check_seed3)
+set_tests_properties(hydrostatic_tank_2d_check_seed3 PROPERTIES LABELS "case;fluid" TIMEOUT 600)
 add_test(NAME hydrostatic_tank_2d_dry_run COMMAND test_2d_hydrostatic_tank --dry-run)
 set_tests_properties(hydrostatic_tank_2d_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "water and [0-9]+ wall particles")
 # c0 = 5 sqrt(gH) is below 10 times the expected speed: an InputError before the run.

@@ -14,6 +14,7 @@
 #include "fluid_input_checks.h"
 #include "fluid_probe.h"
 #include "fluid_time_stepper.h"
+#include "free_surface_elevation.h"
 #include "lattice_gradient_consistency.h"
 #include "multi_body_relaxation.h"
 #include "rigid_solid.h"
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 
 namespace hydrostatic_tank
@@ -54,6 +56,27 @@ inline std::pair<Real, Real> surfaceHeightRange(const BaseParticles &particles, 
     return {low->second, high->second};
 }
 
+/** The lowest and highest free-surface elevation the wave probe (FreeSurfaceElevation) reads on a
+ *  grid of spacing dx over the tank, kept `margin` from its walls (where the kernel sum misses the
+ *  fluid the wall stands for). Reads the fluid's cell-linked list, which must be current. */
+inline std::pair<Real, Real> probedSurfaceRange(SPHBody &fluid, const Vecd &tank_size, Real dx, Real margin)
+{
+    Real low = std::numeric_limits<Real>::max(), high = std::numeric_limits<Real>::lowest();
+    const int n = int(std::floor((tank_size[0] - 2.0 * margin) / dx + 1e-9)) + 1;
+    const int n_across = Dimensions == 3 ? int(std::floor((tank_size[1] - 2.0 * margin) / dx + 1e-9)) + 1 : 1;
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n_across; ++b)
+        {
+            Vecd point = Vecd::Zero();
+            point[0] = margin + a * dx;
+            if constexpr (Dimensions == 3)
+                point[1] = margin + b * dx;
+            const Real elevation = FreeSurfaceElevation(fluid, point).measure();
+            low = std::min(low, elevation), high = std::max(high, elevation);
+        }
+    return {low, high};
+}
+
 inline int run(int argc, char *argv[], const CaseSetup &setup)
 try
 {
@@ -62,7 +85,7 @@ try
     defaults.output = "output/" + setup.name;
     CommandLine command_line("Hydrostatic tank: water 1 m deep settling under gravity (H/dx = --resolution).",
                              defaults);
-    bool check = false, dry_run = false, gradient_normalisation = true;
+    bool check = false, dry_run = false, gradient_normalisation = true, riemann_limiter = false;
     double end_time = setup.end_time, settle = 0.5 * setup.end_time, perturbation = 0.25, skin = 0.0, c0_factor = 10.0;
     int relax_steps = 500;
     command_line.addOptions()                                                                          //
@@ -78,7 +101,10 @@ try
          "neighbour skin in dx (0: rebuild the cell lists every advection step)")                      //
         ("c0-factor", po::value<double>(&c0_factor)->default_value(c0_factor), "c0 / sqrt(gH)") //
         ("gradient-normalisation", po::value<bool>(&gradient_normalisation)->default_value(gradient_normalisation),
-         "divide the pressure term by its lattice gradient consistency (a fluid at rest settles at rho0 g H)");
+         "divide the pressure term by its lattice gradient consistency (a fluid at rest settles at rho0 g H)") //
+        ("riemann-limiter", po::value<bool>(&riemann_limiter)->default_value(riemann_limiter),
+         "limit the Riemann solver's velocity-jump dissipation as the flows do (its particle noise is then left "
+         "undamped, and for some arrangements grows after the settling)");
     if (!command_line.parse(argc, argv))
         return 0;
     const RunOptions &run = command_line.options();
@@ -142,6 +168,7 @@ try
     options.gravity = gravity;
     options.reference_speed = u_ref;
     options.lattice_gradient_normalisation = gradient_normalisation;
+    options.riemann_limiter = riemann_limiter;
     FluidTimeStepper stepper(water_complex, options);
     BodyPartByCell whole_tank(water, "WholeTank", BoxShape("TankInside", Vecd::Zero(), setup.tank_size));
     SimpleDynamics<DampingZone> settling(whole_tank, 20.0);
@@ -186,6 +213,8 @@ try
 
     // Columns two spacings wide: a body-fitted surface layer has a particle in each.
     const auto [surface_low, surface_high] = surfaceHeightRange(water.particles(), 2.0 * dx);
+    water.updateCellLinkedList();
+    const auto [probed_low, probed_high] = probedSurfaceRange(water, setup.tank_size, dx, water.kernel().cutoffRadius());
     std::size_t lost = water.particlesLost();
     for (const Vecd &p : water.particles().positions()) // lost also: through a wall
         lost += !BoundingBox(Vecd::Zero(), setup.tank_size).contains(p);
@@ -199,8 +228,9 @@ try
               << " samples from 1 s after settling (the end's if none; rho0 g H = " << p_exact << "), error "
               << 100 * pressure_error << " %\n"
               << "  RMS speed " << rms << " m/s = " << rms / u_ref << " sqrt(gH)\n"
-              << "  free surface from " << surface_low << " to " << surface_high << " m: flat within "
-              << (surface_high - surface_low) / dx << " dx\n"
+              << "  free surface (wave probes every dx, a kernel's reach from the walls) from " << probed_low << " to "
+              << probed_high << " m: flat within " << (probed_high - probed_low) / dx << " dx; top particles from "
+              << surface_low << " to " << surface_high << " m, within " << (surface_high - surface_low) / dx << " dx\n"
               << "  particles lost " << lost << "; largest energy growth from 1 s after settling "
               << (watched > 0 ? std::to_string(largest_energy_growth) + " J (of " +
                                        std::to_string(energy_after_settling) + " J)"
@@ -213,17 +243,22 @@ try
     // gradient consistency (0.974 in 2-D, 0.979 in 3-D at h = 1.3 dx), so the bottom pressure may
     // exceed rho0 g H by that. With it the gradient is rho0 g, but the SPH free surface lies at the
     // top particles (their density summation misses the fluid above), half a spacing below the
-    // water's: the bound is the 1 % plus dx / 2H. After the damping the particle-scale
-    // acoustic noise stays: the Riemann dissipation is limited to O(rho0 u^2), nothing for small
-    // u. The total energy is sampled with that noise's kinetic-elastic exchange, so it may rise by
-    // up to the kinetic energy the RMS bound allows.
+    // water's: the bound is the 1 % plus dx / 2H. The unlimited Riemann dissipation damps
+    // the particle noise: the aim of 1e-3 sqrt(gH) is the bound, and the total energy,
+    // sampled with that noise's kinetic-elastic exchange, may rise by no more than the kinetic
+    // energy it allows. The limited dissipation is O(rho0 u^2), nothing for small u: its noise
+    // stays, and the bound is three times the aim.
     const Real pressure_bound =
         gradient_normalisation ? 0.01 + 0.5 * dx / depth : 1.0 / latticeGradientConsistency(water.kernel(), dx) - 1.0;
-    const Real rms_bound = 3e-3, noise_energy = 0.5 * rho0 * water_top.prod() * std::pow(rms_bound * u_ref, 2);
+    const Real rms_bound = riemann_limiter ? 3e-3 : 1e-3;
+    const Real noise_energy = 0.5 * rho0 * water_top.prod() * std::pow(rms_bound * u_ref, 2);
     QualityCheck quality;
     quality.expectAtMost("bottom pressure error (fraction of rho0 g H)", pressure_error, pressure_bound);
     quality.expectAtMost("RMS speed / sqrt(gH)", rms / u_ref, rms_bound);
-    quality.expectAtMost("free-surface height range / dx", (surface_high - surface_low) / dx, 0.3);
+    // The kernel-sum surface of a relaxed, disordered arrangement: its top particles spread over
+    // 0.2-0.3 dx in height, which the kernel smooths to about half; the 0.1 dx is the
+    // aim, twice it the bound.
+    quality.expectAtMost("free-surface (probed) height range / dx", (probed_high - probed_low) / dx, 0.2);
     quality.expectAtMost("particles lost", double(lost), 0.0);
     quality.expectAtMost("energy growth from 1 s after settling (J)", largest_energy_growth, noise_energy);
     return quality.report(std::cout);
