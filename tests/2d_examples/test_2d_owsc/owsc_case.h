@@ -268,7 +268,8 @@ try
             std::cout << setup.name << ": dx = " << geometry.dx << " m, " << bodies.water.particles().size() << " water and "
                       << bodies.solidParticles() << " solid particles (flap "
                       << (bodies.flap() ? bodies.flap()->particles().size() : 0) << "), c0 = " << c0 << " m/s, piston stroke " << maker.stroke() << " m (Biesel's times "
-                      << settings.stroke_gain << (settings.calibrated_stroke ? ", calibrated" : "") << "; k = " << maker.waveNumber()
+                      << settings.stroke_gain
+                      << (settings.calibrated_stroke ? (dry_run ? ", to be calibrated in the empty tank" : ", calibrated") : "") << "; k = " << maker.waveNumber()
                       << " 1/m, L = " << maker.wavelength() << " m), about " << std::llround(steps) << " acoustic steps to "
                       << settings.end_time << " s per run, about " << (6.0e6 + bytes_per_particle * particles) / 1e6 << " MB, about "
                       << std::llround(steps * particles / steps_per_second / 60.0) << " min per run on 2 cores\n";
