@@ -17,7 +17,9 @@ add_test(NAME owsc_2d_breaking_wave COMMAND test_2d_owsc --wave-height 0.45 --ou
 set_tests_properties(owsc_2d_breaking_wave PROPERTIES PASS_REGULAR_EXPRESSION "error: wave maker: waves 0.450000 m high break before the flap")
 add_test(NAME owsc_2d_bad_stroke COMMAND test_2d_owsc --stroke large --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(owsc_2d_bad_stroke PROPERTIES PASS_REGULAR_EXPRESSION "error: --stroke must be calibrated, biesel or a positive number")
-set_tests_properties(owsc_2d_dry_run owsc_2d_flap_too_thin owsc_2d_breaking_wave owsc_2d_bad_stroke
+add_test(NAME owsc_2d_kernel_through_flap COMMAND test_2d_owsc --resolution 3 --smoothing-ratio 2 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
+set_tests_properties(owsc_2d_kernel_through_flap PROPERTIES PASS_REGULAR_EXPRESSION "error: --smoothing-ratio 2.000000: the kernel's reach of 4.000000 dx passes through a flap")
+set_tests_properties(owsc_2d_dry_run owsc_2d_flap_too_thin owsc_2d_breaking_wave owsc_2d_bad_stroke owsc_2d_kernel_through_flap
                      PROPERTIES LABELS "case;fluid")
 # A run continued from its restart file matches the run straight through.
 add_test(NAME owsc_2d_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:test_2d_owsc>

@@ -45,9 +45,10 @@ struct FittingSettings
 class OwscBodies
 {
   public:
-    static constexpr Real smoothing_ratio = 1.3;
+    /** h / dx, SPHinXsys's. */
+    static constexpr Real default_smoothing_ratio = 1.3;
 
-    OwscBodies(const OwscGeometry &g, Real c0, Real viscosity, int threads)
+    OwscBodies(const OwscGeometry &g, Real c0, Real viscosity, int threads, Real smoothing_ratio = default_smoothing_ratio)
         : geometry(g), system(g.domain(), g.dx),
           water(system, "Water", levelSet(OwscShapes{g}.waterShape()), smoothing_ratio),
           tank(system, "Tank", levelSet(OwscShapes{g}.tankShape()), smoothing_ratio),

@@ -1,8 +1,8 @@
 // The piston's stroke calibrated in the empty tank, as a flume is calibrated before the model goes
-// in: lattice runs without flap or base, at the case's spacing and sound speed, until WP04 sees
+// in: lattice runs without flap or base, at the case's spacing, kernel and sound speed, until WP04 sees
 // the target height (calibrateWaveHeight). Biesel's stroke makes the target at the piston, but the
 // waves lose height on the way to WP04. The gain is kept in <output>/wave_calibration_dx<dx>.txt
-// with the wave and spacing it belongs to, and reused while they match.
+// with the wave, spacing and kernel it belongs to, and reused while they match.
 #pragma once
 
 #include "atomic_file.h"
@@ -31,7 +31,8 @@ inline Real wp04From(const RunSettings &s)
 /** What a calibration belongs to; a kept gain is reused only for the same. */
 inline std::map<std::string, Real> calibrationKey(const RunSettings &s, Real dx, Real c0)
 {
-    return {{"wave_height", s.wave_height}, {"period", s.period}, {"settle", s.settle}, {"dx", dx}, {"c0", c0}};
+    return {{"wave_height", s.wave_height}, {"period", s.period}, {"settle", s.settle}, {"dx", dx}, {"c0", c0},
+            {"smoothing_ratio", s.smoothing_ratio}};
 }
 
 inline bool readKeptGain(const std::string &path, const std::map<std::string, Real> &key, Real &gain)
@@ -69,7 +70,7 @@ inline Real calibratedStrokeGain(const RunSettings &settings, Real dx, Real c0, 
     createDirectories(output + "/wave_calibration");
     const auto height_at_wp04 = [&](Real g) {
         empty.stroke_gain = g;
-        OwscBodies bodies(tank, c0, 1.0e-3, threads);
+        OwscBodies bodies(tank, c0, 1.0e-3, threads, settings.smoothing_ratio);
         bodies.system.setOutputFolder(output);
         bodies.generate(InitialParticles::lattice, "", FittingSettings{});
         std::ostringstream csv;
