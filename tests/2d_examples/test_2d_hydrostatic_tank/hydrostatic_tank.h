@@ -255,9 +255,9 @@ try
     QualityCheck quality;
     quality.expectAtMost("bottom pressure error (fraction of rho0 g H)", pressure_error, pressure_bound);
     quality.expectAtMost("RMS speed / sqrt(gH)", rms / u_ref, rms_bound);
-    // The kernel-sum surface of a relaxed, disordered arrangement: its top particles spread over
-    // 0.2-0.3 dx in height, which the kernel smooths to about half; the 0.1 dx is the
-    // aim, twice it the bound.
+    // The kernel-sum surface of a relaxed, disordered arrangement: its top particles do not lie
+    // level, and the kernel smooths their spread only in part; the 0.1 dx is the aim,
+    // twice it the bound.
     quality.expectAtMost("free-surface (probed) height range / dx", (probed_high - probed_low) / dx, 0.2);
     quality.expectAtMost("particles lost", double(lost), 0.0);
     quality.expectAtMost("energy growth from 1 s after settling (J)", largest_energy_growth, noise_energy);

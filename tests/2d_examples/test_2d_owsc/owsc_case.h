@@ -169,7 +169,7 @@ try
     std::string initial = "both", inertia_about = "centre", stroke = setup.stroke;
     RunSettings settings;
     settings.end_time = setup.end_time;
-    double c0_factor = 10.0, smoothing_ratio = OwscBodies::default_smoothing_ratio;
+    double c0_factor = 10.0;
     FittingSettings fitting;
     command_line.addOptions()                                                                               //
         ("check", po::bool_switch(&check), "exit 1 unless wave height and period at WP04 and the flap's motion meet the bounds") //
@@ -198,7 +198,7 @@ try
          "the axis the flap's 1.84 kg m^2 is about: centre (of mass, at the flap's centroid) or hinge")        //
         ("pto-damping", po::value(&settings.flap.damping)->default_value(0.0), "linear damping on the hinge, N m s") //
         ("c0-factor", po::value(&c0_factor)->default_value(c0_factor), "c0 / sqrt(g depth)")                   //
-        ("smoothing-ratio", po::value(&smoothing_ratio)->default_value(smoothing_ratio),
+        ("smoothing-ratio", po::value(&settings.smoothing_ratio)->default_value(settings.smoothing_ratio),
          "h / dx of every body (1.6 carries the waves to WP04 with less loss of height)")              //
         ("relax-steps", po::value(&fitting.relax_steps)->default_value(fitting.relax_steps), "relaxation steps of the body-fitted particles") //
         ("regenerate", po::bool_switch(&regenerate), "relax the body-fitted particles and calibrate the stroke again even if their files exist");
@@ -220,13 +220,13 @@ try
         throw InputError("--end-time must exceed --settle >= 0, --sample be in (0, --end-time], --relax-steps, --snapshot-interval and --restart-interval >= 0");
     hingedFlap(settings.flap); // the mass properties, before anything runs
     // The fluid in front of the flap must not see the fluid behind it: (resolution + 1) dx apart.
+    const Real smoothing_ratio = settings.smoothing_ratio;
     if (!(smoothing_ratio >= 1.0 && smoothing_ratio <= 2.5))
         throw InputError("--smoothing-ratio must lie in [1, 2.5], not " + std::to_string(smoothing_ratio));
     if (!no_flap && !(run.resolution + 1.0 > 2.0 * smoothing_ratio + 1e-9))
         throw InputError("--smoothing-ratio " + std::to_string(smoothing_ratio) + ": the kernel's reach of " +
                          std::to_string(2.0 * smoothing_ratio) + " dx passes through a flap " + std::to_string(run.resolution) +
                          " particles thick to the water behind it; take a finer --resolution or a smaller ratio");
-    settings.smoothing_ratio = smoothing_ratio;
 
     settings.calibrated_stroke = stroke == "calibrated" && settings.wave_height > 0.0;
     if (stroke != "calibrated" && stroke != "biesel")

@@ -47,7 +47,7 @@ struct RunSettings
     Real wave_height = 0.2, period = 2.0;
     bool ramp = false;
     Real stroke_gain = 1.0;          // the piston's stroke is Biesel's times this
-    Real smoothing_ratio = 1.3;      // h / dx of the bodies (for the calibration's empty tank)
+    Real smoothing_ratio = OwscBodies::default_smoothing_ratio; // h / dx of every body
     bool calibrated_stroke = false;  // stroke_gain from the empty tank (owsc_wave_calibration.h)
     Real beach_rate = 5.0, settle_rate = 10.0; // 1/s, damping of the beach and of the settling water
     Real snapshot_interval = 0.0;              // s between VTP snapshots (0: none)

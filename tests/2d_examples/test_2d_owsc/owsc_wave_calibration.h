@@ -11,7 +11,6 @@
 #include "owsc_simulation.h"
 #include "wave_height_calibration.h"
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
