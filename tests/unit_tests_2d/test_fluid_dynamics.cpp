@@ -1,4 +1,5 @@
 // The weakly-compressible fluid's building blocks on small lattices, with hand-computed values.
+#include "arrangement_gradient_consistency.h"
 #include "box_shape.h"
 #include "density_summation.h"
 #include "fluid_particles.h"
@@ -117,6 +118,50 @@ TEST(FluidDynamics, NormalisedPressureTermRecoversALinearGradient)
         EXPECT_NEAR(acc[c.centre][0], 0.0, 1e-9);
         EXPECT_NEAR(acc[c.centre][1], exact[1] * C * scale, 1e-4 * std::abs(exact[1])) << "scale " << scale;
     }
+}
+
+TEST(FluidDynamics, ArrangementGradientConsistencyOfLatticeAndDisorder)
+{
+    WaterSquare c;
+    InnerRelation inner(c.water);
+    ContactRelation contact(c.water, {&c.none});
+    ComplexRelation complex(inner, contact);
+    InteractionWithUpdate<DensitySummationFreeSurface> summation(complex);
+    ReduceDynamics<ArrangementGradientConsistency> consistency(complex);
+    const Real lattice = latticeGradientConsistency(c.water.kernel(), 0.1);
+    summation.exec();
+    EXPECT_NEAR(consistency.exec(), lattice, 1e-12); // every full-support particle sees the lattice
+
+    // Displaced by up to 0.05 dx: the mean over the particles with no neighbour short of a full
+    // kernel sum, by a direct sum here.
+    perturbPositions(c.water.particles(), 0.005, 7);
+    inner.update();
+    summation.exec();
+    const auto &pos = c.water.particles().positions();
+    const auto &sum = c.water.particles().getVariable<Real>("DensitySummation");
+    const auto &volume = c.water.particles().volumes();
+    Real total = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < pos.size(); ++i)
+    {
+        Real moment = 0.0;
+        bool interior = sum[i] >= 950.0;
+        for (std::size_t j = 0; j < pos.size(); ++j)
+        {
+            const Real r = (pos[i] - pos[j]).norm();
+            if (j != i && r < c.water.kernel().cutoffRadius())
+            {
+                moment -= c.water.kernel().dW(r) * r * volume[j] / 2.0;
+                interior = interior && sum[j] >= 950.0;
+            }
+        }
+        total += interior ? moment : 0.0;
+        count += interior;
+    }
+    EXPECT_GE(count, 14 * 14 - 20); // about the square less three rows at each edge
+    EXPECT_LE(count, 16 * 16 + 20);
+    EXPECT_NEAR(consistency.exec(), total / count, 1e-12);
+    EXPECT_GT(std::abs(total / count - lattice), 1e-6);
 }
 
 TEST(FluidDynamics, TimeStepsMatchHandComputedValues)

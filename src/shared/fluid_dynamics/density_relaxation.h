@@ -61,6 +61,8 @@ class DensityRelaxationRiemann : public FluidWallDynamics
         volume_[i] = mass_[i] / rho_[i];
     }
 
+    void setGradientScale(Real scale) { gradient_scale_ = scale; }
+
   private:
     AcousticRiemannSolver riemann_;
     Real gradient_scale_;

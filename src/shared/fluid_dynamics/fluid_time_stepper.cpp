@@ -20,9 +20,9 @@ const FluidTimeStepperOptions &checked(ComplexRelation &complex, const FluidTime
 
 FluidTimeStepper::FluidTimeStepper(ComplexRelation &fluid_walls, const FluidTimeStepperOptions &options)
     : complex_(fluid_walls), fluid_(fluid_walls.body()), options_(checked(fluid_walls, options)),
-      gradient_scale_(options.lattice_gradient_normalisation
-                          ? 1.0 / latticeGradientConsistency(fluid_.kernel(), fluid_.dx())
-                          : 1.0),
+      gradient_scale_(options.gradient_normalisation == PressureGradientNormalisation::none
+                          ? 1.0
+                          : 1.0 / latticeGradientConsistency(fluid_.kernel(), fluid_.dx())),
       gravity_(fluid_, options.gravity), density_summation_(fluid_walls),
       pressure_relaxation_(fluid_walls, gradient_scale_), density_relaxation_(fluid_walls, gradient_scale_, options.riemann_limiter),
       advection_step_(fluid_, options.reference_speed, options.advection_cfl),
@@ -34,6 +34,15 @@ FluidTimeStepper::FluidTimeStepper(ComplexRelation &fluid_walls, const FluidTime
         viscous_ = std::make_unique<InteractionDynamics<ViscousAcceleration>>(fluid_walls);
     if (options.transport_velocity_correction)
         transport_ = std::make_unique<InteractionWithUpdate<TransportVelocityCorrection>>(fluid_walls);
+    if (options.gradient_normalisation == PressureGradientNormalisation::arrangement)
+        arrangement_consistency_ = std::make_unique<ReduceDynamics<ArrangementGradientConsistency>>(fluid_walls);
+}
+
+void FluidTimeStepper::setGradientScale(Real scale)
+{
+    gradient_scale_ = scale;
+    pressure_relaxation_.setGradientScale(scale);
+    density_relaxation_.setGradientScale(scale);
 }
 
 void FluidTimeStepper::rebuildNeighbourLists()
@@ -55,6 +64,8 @@ void FluidTimeStepper::advanceTo(Real end_time)
         const Real advection_dt = std::min(advection_step_.exec(), end_time - time_);
         gravity_.exec();
         density_summation_.exec();
+        if (arrangement_consistency_)
+            setGradientScale(1.0 / arrangement_consistency_->exec());
         if (viscous_)
             viscous_->exec();
         if (transport_)

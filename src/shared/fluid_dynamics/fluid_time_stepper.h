@@ -9,6 +9,7 @@
 // no pair is ever missed.
 #pragma once
 
+#include "arrangement_gradient_consistency.h"
 #include "density_relaxation.h"
 #include "density_summation.h"
 #include "fluid_health_check.h"
@@ -24,6 +25,17 @@
 
 namespace bodyfit
 {
+/** What the pressure term and the velocity divergence are divided by: nothing; the lattice's
+ *  gradient consistency (exact at rest on lattice-like particles); or the arrangement's own,
+ *  measured every advection step (ArrangementGradientConsistency), which a fluid at rest on
+ *  relaxed or rearranged particles needs to settle at rho g H. */
+enum class PressureGradientNormalisation
+{
+    none,
+    lattice,
+    arrangement
+};
+
 struct FluidTimeStepperOptions
 {
     Vecd gravity = Vecd::Zero();
@@ -32,9 +44,7 @@ struct FluidTimeStepperOptions
     Real acoustic_cfl = 0.6;
     bool viscosity = true;
     bool transport_velocity_correction = false; // for confined flows
-    // Divide the pressure term and the velocity divergence by latticeGradientConsistency, so that
-    // a fluid at rest settles at rho g H rather than about 3 % above it.
-    bool lattice_gradient_normalisation = false;
+    PressureGradientNormalisation gradient_normalisation = PressureGradientNormalisation::none;
     // The Riemann solver's limiter on the velocity jump's dissipation, as SPHinXsys's fluid cases
     // have it; false dissipates linearly in the jump, which a fluid settling to rest needs (the
     // limited form leaves its particle noise undamped, and for some arrangements it grows).
@@ -81,14 +91,16 @@ class FluidTimeStepper
     Real time() const { return time_; }
     const FluidStepStatistics &statistics() const { return statistics_; }
     const FluidTimeStepperOptions &options() const { return options_; }
-    /** What the pressure term is multiplied by (1, or 1 / latticeGradientConsistency): give it
-     *  to a FluidForceOnSolid so that the wall feels what the fluid feels. */
+    /** What the pressure term is multiplied by now (1 over the normalisation's consistency; it
+     *  changes every advection step with the arrangement's): give it to a FluidForceOnSolid
+     *  before each measure, so that the wall feels what the fluid feels. */
     Real pressureGradientScale() const { return gradient_scale_; }
     /** The reference kernel sum the density summation scales by. */
     Real referenceKernelSum() const { return density_summation_.referenceKernelSum(); }
 
   private:
     void rebuildNeighbourLists();
+    void setGradientScale(Real scale);
 
     ComplexRelation &complex_;
     SPHBody &fluid_;
@@ -101,6 +113,7 @@ class FluidTimeStepper
     ReduceDynamics<AdvectionTimeStep> advection_step_;
     ReduceDynamics<AcousticTimeStep> acoustic_step_;
     ReduceDynamics<FluidHealthCheck> health_check_;
+    std::unique_ptr<ReduceDynamics<ArrangementGradientConsistency>> arrangement_consistency_;
     std::unique_ptr<InteractionDynamics<ViscousAcceleration>> viscous_;
     std::unique_ptr<InteractionWithUpdate<TransportVelocityCorrection>> transport_;
     std::vector<std::function<void(Real, Real)>> advection_actions_, acoustic_actions_;

@@ -3,8 +3,9 @@
 // acoustic Riemann solver between fluid particles, and between a fluid particle and its walls
 // (wall_pair_force.h), give the acceleration; the velocity then completes the step. The pressure
 // jump's dissipation goes to the density change rate, which the second half completes.
-// gradient_scale multiplies the pressure term (1, or 1 / latticeGradientConsistency to make a
-// fluid at rest exact); the second half must take the same for its velocity divergence.
+// gradient_scale multiplies the pressure term (1, or 1 over a gradient consistency, the lattice's
+// or the arrangement's, to make a fluid at rest exact; PressureGradientNormalisation); the second
+// half must take the same for its velocity divergence.
 #pragma once
 
 #include "fluid_wall_dynamics.h"
@@ -63,6 +64,8 @@ class PressureRelaxationRiemann : public FluidWallDynamics
     }
 
     void update(std::size_t i, Real dt) { vel_[i] += (acc_[i] + acc_prior_[i]) * dt; }
+
+    void setGradientScale(Real scale) { gradient_scale_ = scale; }
 
   private:
     AcousticRiemannSolver riemann_;

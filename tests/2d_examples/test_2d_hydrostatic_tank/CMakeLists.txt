@@ -12,4 +12,6 @@ set_tests_properties(hydrostatic_tank_2d_dry_run PROPERTIES PASS_REGULAR_EXPRESS
 # c0 = 5 sqrt(gH) is below 10 times the expected speed: an InputError before the run.
 add_test(NAME hydrostatic_tank_2d_low_sound_speed COMMAND test_2d_hydrostatic_tank --c0-factor 5 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(hydrostatic_tank_2d_low_sound_speed PROPERTIES PASS_REGULAR_EXPRESSION "error: fluid 'water': the sound speed c0")
-set_tests_properties(hydrostatic_tank_2d_dry_run hydrostatic_tank_2d_low_sound_speed PROPERTIES LABELS "case;fluid")
+add_test(NAME hydrostatic_tank_2d_bad_normalisation COMMAND test_2d_hydrostatic_tank --gradient-normalisation kernel --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
+set_tests_properties(hydrostatic_tank_2d_bad_normalisation PROPERTIES PASS_REGULAR_EXPRESSION "error: --gradient-normalisation must be arrangement, lattice or none, not 'kernel'")
+set_tests_properties(hydrostatic_tank_2d_dry_run hydrostatic_tank_2d_low_sound_speed hydrostatic_tank_2d_bad_normalisation PROPERTIES LABELS "case;fluid")

@@ -4,5 +4,5 @@
 
 int main(int argc, char *argv[])
 {
-    return hydrostatic_tank::run(argc, argv, {"hydrostatic_tank_2d", bodyfit::Vecd(1.0, 1.2), 40, 20.0});
+    return hydrostatic_tank::run(argc, argv, {"hydrostatic_tank_2d", bodyfit::Vecd(1.0, 1.2), 40, 20.0, 1e-3});
 }
