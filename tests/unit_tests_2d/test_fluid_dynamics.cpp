@@ -164,6 +164,62 @@ TEST(FluidDynamics, ArrangementGradientConsistencyOfLatticeAndDisorder)
     EXPECT_GT(std::abs(total / count - lattice), 1e-6);
 }
 
+TEST(FluidDynamics, ArrangementNormalisationIsExactOnAHexagonalPacking)
+{
+    // A hexagonal packing with the square lattice's volume per particle, dx^2 (spacing
+    // dx sqrt(2 / sqrt 3)): relaxed particles in 2-D come close to it. Its second moment at
+    // h = 1.3 dx, summed by hand over its rings (numpy), is 0.98520, 1.2 % above the square
+    // lattice's 0.97392; divided by it, the pressure term recovers a linear gradient exactly,
+    // where the lattice's normalisation leaves it 1.2 % short.
+    const Real dx = 0.1, a = dx * std::sqrt(2.0 / std::sqrt(3.0));
+    SPHSystem system(BoundingBox(Vecd(-0.5, -0.5), Vecd(2.5, 2.5)), dx);
+    FluidBody water(system, "Water", std::make_shared<LevelSetShape>(std::make_shared<BoxShape>("W", Vecd::Zero(), Vecd(2.0, 2.0)), dx), 1.3);
+    SolidBody none(system, "NoWall", std::make_shared<LevelSetShape>(std::make_shared<BoxShape>("N", Vecd(2.3, 2.3), Vecd(2.4, 2.4)), dx), 1.3);
+    water.setMaterial(std::make_shared<WeaklyCompressibleFluid>("water", 1000.0, 20.0, 1e-3));
+    none.setMaterial(std::make_shared<RigidSolid>("wall", 1000.0));
+    std::vector<Vecd> points;
+    for (int row = 0; row * a * std::sqrt(3.0) / 2.0 < 2.0; ++row)
+        for (int column = 0; (column + 0.5 * (row % 2)) * a < 2.0; ++column)
+            points.emplace_back((column + 0.5 * (row % 2)) * a, row * a * std::sqrt(3.0) / 2.0);
+    water.particles().resize(points.size());
+    std::copy(points.begin(), points.end(), water.particles().positions().begin());
+    std::fill(water.particles().volumes().begin(), water.particles().volumes().end(), dx * dx);
+    generateLatticeParticles(none);
+    initializeFluidParticles(water);
+    initializeWallParticles(none);
+    InnerRelation inner(water);
+    ContactRelation contact(water, {&none});
+    ComplexRelation complex(inner, contact);
+    InteractionWithUpdate<DensitySummationFreeSurface> summation(complex);
+    summation.exec();
+    const Real C = ReduceDynamics<ArrangementGradientConsistency>(complex).exec();
+    const Real lattice = latticeGradientConsistency(water.kernel(), dx);
+    EXPECT_NEAR(C, 0.98520, 1e-5);
+    EXPECT_NEAR(lattice, 0.97392, 1e-5);
+
+    // p = 200 (y - 1) Pa: the y acceleration of the particles a cut-off and more from the edges.
+    auto &rho = water.particles().getVariable<Real>("Density");
+    const auto &pos = water.particles().positions();
+    for (std::size_t i = 0; i < rho.size(); ++i)
+        rho[i] = 1000.0 + 0.5 * (pos[i][1] - 1.0);
+    const Real exact = -200.0 / 1000.0;
+    for (const Real scale : {1 / C, 1 / lattice})
+    {
+        auto &acc = water.particles().getVariable<Vecd>("Acceleration");
+        std::fill(acc.begin(), acc.end(), Vecd::Zero());
+        Dynamics1Level<PressureRelaxationRiemann> pressure(complex, scale);
+        pressure.exec(0.0);
+        Real sum = 0.0;
+        int count = 0;
+        for (std::size_t i = 0; i < pos.size(); ++i)
+            if ((pos[i].array() > 0.35).all() && (pos[i].array() < 1.65).all())
+                sum += acc[i][1], ++count;
+        EXPECT_GT(count, 100);
+        // Exact to the volumes' variation (rho within 1000 +- 0.5) with the packing's own C.
+        EXPECT_NEAR(sum / count, exact * C * scale, 1e-3 * std::abs(exact)) << "scale " << scale;
+    }
+}
+
 TEST(FluidDynamics, TimeStepsMatchHandComputedValues)
 {
     WaterSquare c;
