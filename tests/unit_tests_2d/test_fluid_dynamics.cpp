@@ -39,6 +39,15 @@ struct WaterSquare
                 centre = i;
     }
 };
+
+/** The water's relations: its own particles and the (distant) wall's. */
+struct WaterRelations
+{
+    InnerRelation inner;
+    ContactRelation contact;
+    ComplexRelation complex;
+    WaterRelations(SPHBody &water, SPHBody &wall) : inner(water), contact(water, {&wall}), complex(inner, contact) {}
+};
 } // namespace
 
 TEST(FluidMaterial, EquationOfStateRoundTrip)
@@ -58,9 +67,8 @@ TEST(FluidMaterial, EquationOfStateRoundTrip)
 TEST(FluidDynamics, DensitySummationOfAFullLatticeGivesRho0)
 {
     WaterSquare c;
-    InnerRelation inner(c.water);
-    ContactRelation contact(c.water, {&c.none});
-    ComplexRelation complex(inner, contact);
+    WaterRelations relations(c.water, c.none);
+    ComplexRelation &complex = relations.complex;
     InteractionWithUpdate<DensitySummationFreeSurface> summation(complex);
     summation.exec();
     const auto &rho = c.water.particles().getVariable<Real>("Density");
@@ -77,9 +85,8 @@ TEST(FluidDynamics, DensitySummationOfAFullLatticeGivesRho0)
 TEST(FluidDynamics, UniformPressureGivesNoInteriorAcceleration)
 {
     WaterSquare c;
-    InnerRelation inner(c.water);
-    ContactRelation contact(c.water, {&c.none});
-    ComplexRelation complex(inner, contact);
+    WaterRelations relations(c.water, c.none);
+    ComplexRelation &complex = relations.complex;
     Dynamics1Level<PressureRelaxationRiemann> pressure(complex);
     auto &rho = c.water.particles().getVariable<Real>("Density");
     std::fill(rho.begin(), rho.end(), 1005.0); // p = 400 * 5 = 2000 Pa everywhere
@@ -99,9 +106,8 @@ TEST(FluidDynamics, NormalisedPressureTermRecoversALinearGradient)
     const Real C = latticeGradientConsistency(c.water.kernel(), 0.1);
     EXPECT_GT(C, 0.96); // h = 1.3 dx: a few per cent short of the continuum's 1
     EXPECT_LT(C, 0.99);
-    InnerRelation inner(c.water);
-    ContactRelation contact(c.water, {&c.none});
-    ComplexRelation complex(inner, contact);
+    WaterRelations relations(c.water, c.none);
+    ComplexRelation &complex = relations.complex;
     auto &rho = c.water.particles().getVariable<Real>("Density");
     const auto &pos = c.water.particles().positions();
     const auto &acc = c.water.particles().getVariable<Vecd>("Acceleration");
@@ -123,9 +129,8 @@ TEST(FluidDynamics, NormalisedPressureTermRecoversALinearGradient)
 TEST(FluidDynamics, ArrangementGradientConsistencyOfLatticeAndDisorder)
 {
     WaterSquare c;
-    InnerRelation inner(c.water);
-    ContactRelation contact(c.water, {&c.none});
-    ComplexRelation complex(inner, contact);
+    WaterRelations relations(c.water, c.none);
+    ComplexRelation &complex = relations.complex;
     InteractionWithUpdate<DensitySummationFreeSurface> summation(complex);
     ReduceDynamics<ArrangementGradientConsistency> consistency(complex);
     const Real lattice = latticeGradientConsistency(c.water.kernel(), 0.1);
@@ -135,7 +140,7 @@ TEST(FluidDynamics, ArrangementGradientConsistencyOfLatticeAndDisorder)
     // Displaced by up to 0.05 dx: the mean over the particles with no neighbour short of a full
     // kernel sum, by a direct sum here.
     perturbPositions(c.water.particles(), 0.005, 7);
-    inner.update();
+    relations.inner.update();
     summation.exec();
     const auto &pos = c.water.particles().positions();
     const auto &sum = c.water.particles().getVariable<Real>("DensitySummation");
@@ -187,9 +192,8 @@ TEST(FluidDynamics, ArrangementNormalisationIsExactOnAHexagonalPacking)
     generateLatticeParticles(none);
     initializeFluidParticles(water);
     initializeWallParticles(none);
-    InnerRelation inner(water);
-    ContactRelation contact(water, {&none});
-    ComplexRelation complex(inner, contact);
+    WaterRelations relations(water, none);
+    ComplexRelation &complex = relations.complex;
     InteractionWithUpdate<DensitySummationFreeSurface> summation(complex);
     summation.exec();
     const Real C = ReduceDynamics<ArrangementGradientConsistency>(complex).exec();

@@ -61,12 +61,11 @@ inline std::pair<Real, Real> surfaceHeightRange(const BaseParticles &particles, 
     return {low->second, high->second};
 }
 
-/** The lowest and highest free-surface elevation the wave probe (FreeSurfaceElevation) reads on a
- *  grid of spacing dx over the tank, kept `margin` from its walls (where the kernel sum misses the
- *  fluid the wall stands for). Reads the fluid's cell-linked list, which must be current. */
-inline std::pair<Real, Real> probedSurfaceRange(SPHBody &fluid, const Vecd &tank_size, Real dx, Real margin)
+/** Points on the tank's bottom (height 0), a grid of spacing dx kept `margin` from the side walls
+ *  (where the kernel sum misses the fluid the wall stands for). */
+inline std::vector<Vecd> bottomGrid(const Vecd &tank_size, Real dx, Real margin)
 {
-    Real low = std::numeric_limits<Real>::max(), high = std::numeric_limits<Real>::lowest();
+    std::vector<Vecd> points;
     const int n = int(std::floor((tank_size[0] - 2.0 * margin) / dx + 1e-9)) + 1;
     const int n_across = Dimensions == 3 ? int(std::floor((tank_size[1] - 2.0 * margin) / dx + 1e-9)) + 1 : 1;
     for (int a = 0; a < n; ++a)
@@ -76,9 +75,21 @@ inline std::pair<Real, Real> probedSurfaceRange(SPHBody &fluid, const Vecd &tank
             point[0] = margin + a * dx;
             if constexpr (Dimensions == 3)
                 point[1] = margin + b * dx;
-            const Real elevation = FreeSurfaceElevation(fluid, point).measure();
-            low = std::min(low, elevation), high = std::max(high, elevation);
+            points.push_back(point);
         }
+    return points;
+}
+
+/** The lowest and highest free-surface elevation the wave probe (FreeSurfaceElevation) reads above
+ *  the bottom grid. Reads the fluid's cell-linked list, which must be current. */
+inline std::pair<Real, Real> probedSurfaceRange(SPHBody &fluid, const Vecd &tank_size, Real dx, Real margin)
+{
+    Real low = std::numeric_limits<Real>::max(), high = std::numeric_limits<Real>::lowest();
+    for (const Vecd &point : bottomGrid(tank_size, dx, margin))
+    {
+        const Real elevation = FreeSurfaceElevation(fluid, point).measure();
+        low = std::min(low, elevation), high = std::max(high, elevation);
+    }
     return {low, high};
 }
 
@@ -144,23 +155,11 @@ try
     walls.setMaterial(std::make_shared<RigidSolid>("wall", rho0));
     generateLatticeParticles(water);
     generateLatticeParticles(walls);
-    // Pressure probes on the bottom, every dx and a kernel's reach from the side walls (where the
-    // kernel sum misses the fluid the wall stands for); the first is the bottom's centre.
+    // Pressure probes on the bottom grid, a kernel's reach from the side walls; the first is the
+    // bottom's centre.
     std::vector<Vecd> bottom_points{0.5 * water_top - 0.5 * depth * up};
-    {
-        const Real margin = water.kernel().cutoffRadius();
-        const int n = int(std::floor((setup.tank_size[0] - 2.0 * margin) / dx + 1e-9)) + 1;
-        const int n_across = Dimensions == 3 ? int(std::floor((setup.tank_size[1] - 2.0 * margin) / dx + 1e-9)) + 1 : 1;
-        for (int a = 0; a < n; ++a)
-            for (int b = 0; b < n_across; ++b)
-            {
-                Vecd point = Vecd::Zero();
-                point[0] = margin + a * dx;
-                if constexpr (Dimensions == 3)
-                    point[1] = margin + b * dx;
-                bottom_points.push_back(point);
-            }
-    }
+    for (const Vecd &point : bottomGrid(setup.tank_size, dx, water.kernel().cutoffRadius()))
+        bottom_points.push_back(point);
     probe.particles().resize(bottom_points.size());
     std::copy(bottom_points.begin(), bottom_points.end(), probe.particles().positions().begin());
     const Real steps_estimate = end_time * (c0_factor + 1.0) * u_ref / (0.6 * 1.3 * dx);
