@@ -173,7 +173,7 @@ TEST(FluidDynamics, ArrangementNormalisationIsExactOnAHexagonalPacking)
 {
     // A hexagonal packing with the square lattice's volume per particle, dx^2 (spacing
     // dx sqrt(2 / sqrt 3)): relaxed particles in 2-D come close to it. Its second moment at
-    // h = 1.3 dx, summed by hand over its rings (numpy), is 0.98520, 1.2 % above the square
+    // h = 1.3 dx, summed over its rings, is 0.98520, 1.2 % above the square
     // lattice's 0.97392; divided by it, the pressure term recovers a linear gradient exactly,
     // where the lattice's normalisation leaves it 1.2 % short.
     const Real dx = 0.1, a = dx * std::sqrt(2.0 / std::sqrt(3.0));

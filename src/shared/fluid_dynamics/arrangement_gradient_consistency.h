@@ -1,10 +1,11 @@
 // How much of a linear field's gradient the SPH pressure term recovers on the particles as they
 // now lie: the mean, over fluid particles with a full kernel support (no free-surface particle
-// among their neighbours), of the second moment -(1/d) sum_j V_j dW_ij/dr r_ij over the fluid and
-// its walls (latticeGradientConsistency's sum, on the actual arrangement). A disordered arrangement, relaxed or rearranged by the flow, sits
-// about a percent above the lattice's, so a lattice normalisation leaves a fluid at rest with a
-// pressure gradient that far below rho g; normalising by this mean instead, refreshed every
-// advection step, follows the arrangement and stays conservative (one scale for all pairs).
+// among their neighbours), of the second moment -(1/d) sum_j V_j dW_ij/dr r_ij over the fluid
+// and its walls (latticeGradientConsistency's sum, on the actual arrangement). A relaxed or
+// rearranged arrangement, near a hexagonal packing in 2-D, sits above the lattice's, so a lattice
+// normalisation leaves a fluid at rest with a pressure gradient below rho g; normalising by this
+// mean instead, refreshed every advection step, follows the arrangement and stays conservative
+// (one scale for all pairs).
 #pragma once
 
 #include "fluid_wall_dynamics.h"

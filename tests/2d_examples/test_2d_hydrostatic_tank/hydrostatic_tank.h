@@ -254,6 +254,7 @@ try
     const auto [probed_low, probed_high] = probedSurfaceRange(water, setup.tank_size, dx, water.kernel().cutoffRadius());
     water_complex.update();
     const Real arrangement_consistency = ReduceDynamics<ArrangementGradientConsistency>(water_complex).exec();
+    const Real lattice_consistency = latticeGradientConsistency(water.kernel(), dx);
     std::size_t lost = water.particlesLost();
     for (const Vecd &p : water.particles().positions()) // lost also: through a wall
         lost += !BoundingBox(Vecd::Zero(), setup.tank_size).contains(p);
@@ -276,7 +277,7 @@ try
               << 100 * local_error << " % off)\n"
               << "  pressure term divided by " << 1.0 / stepper.pressureGradientScale() << " (" << normalisation
               << " gradient consistency; the arrangement's at the end " << arrangement_consistency << ", the lattice's "
-              << latticeGradientConsistency(water.kernel(), dx) << ")\n"
+              << lattice_consistency << ")\n"
               << "  RMS speed " << rms << " m/s = " << rms / u_ref << " sqrt(gH) (the issue's aim 1e-3: "
               << (rms / u_ref < 1e-3 ? "met" : "not met") << ")\n"
               << "  free surface (wave probes every dx, a kernel's reach from the walls) from " << probed_low << " to "
@@ -290,19 +291,16 @@ try
     printFilesWritten(std::cout);
     if (!check)
         return 0;
-    // The settled pressure gradient is rho0 g times the normalisation's consistency over the
-    // arrangement's: exact with the arrangement's own, and the bound the 1 %, at the
-    // centre and on average over the bottom; with the lattice's or none, 1 % plus what that
-    // ratio leaves. The unlimited Riemann dissipation damps the particle noise, which the
+    // The settled pressure gradient is rho0 g times the consistency the pressure term is divided
+    // by over the arrangement's: the bound is the 1 %, at the centre and on average over
+    // the bottom, plus what that ratio leaves (nothing with the arrangement's own). The unlimited Riemann dissipation damps the particle noise, which the
     // arrangement's slow rearrangement keeps feeding: the bound is the case's (the aim
     // of 1e-3 sqrt(gH) where it holds), and the total energy, sampled with that noise's
     // kinetic-elastic exchange, may rise by no more than the kinetic energy it allows. The
     // limited dissipation is O(rho0 u^2), nothing for small u: its noise stays, and the bound is
     // three times the case's.
-    const Real consistency_excess = std::abs(arrangement_consistency / latticeGradientConsistency(water.kernel(), dx) - 1.0);
-    const Real pressure_bound = 0.01 + (normalisation == "arrangement" ? 0.0
-                                        : normalisation == "lattice" ? consistency_excess
-                                                                     : std::abs(1.0 / arrangement_consistency - 1.0));
+    const Real divided_by = 1.0 / stepper.pressureGradientScale();
+    const Real pressure_bound = 0.01 + std::abs(divided_by / arrangement_consistency - 1.0);
     const Real rms_bound = (riemann_limiter ? 3.0 : 1.0) * setup.rms_bound;
     const Real noise_energy = 0.5 * rho0 * water_top.prod() * std::pow(rms_bound * u_ref, 2);
     QualityCheck quality;
