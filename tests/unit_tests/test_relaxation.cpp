@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 #include <algorithm>
 #include <fstream>
@@ -195,6 +196,92 @@ TEST(Relaxation, SurfaceBoundingPutsAnOutsideParticleOnTheHalfSpacingSurfaceAndA
     EXPECT_NEAR(particles.positions()[1].normalized().dot(direction), 1.0, 1e-4);
     EXPECT_NEAR(level_set.probeSignedDistance(particles.positions()[0]), -0.5 * dx, 0.01 * dx);
     EXPECT_NEAR((particles.positions()[2] - (radius - 2.0 * dx) * direction).norm(), 0.0, 1e-15);
+}
+
+TEST(Relaxation, SurfaceBoundingDrawsASunkParticleBackUpAndLeavesTheNextLayerAlone)
+{
+    const Real dx = 0.5, radius = 5.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
+    SPHBody body(system, "sphere", sphereLevelSet(radius, dx));
+    BaseParticles &particles = body.particles();
+    particles.resize(2);
+    const Vecd direction = Vecd(-0.5, 1.0, 2.0).normalized();
+    const LevelSet &level_set = body.shape().levelSet();
+    const auto place = [&](std::size_t i, Real depth) { // at phi = -depth along the direction
+        particles.positions()[i] = (radius - depth) * direction;
+        particles.positions()[i] -= (level_set.probeSignedDistance(particles.positions()[i]) + depth) * direction;
+    };
+    place(0, 0.8 * dx); // sunk within the surface layer's depth
+    place(1, 1.2 * dx); // the next layer
+    const std::vector<Vecd> start = particles.positions();
+
+    SimpleDynamics<SurfaceBounding> paper_bounding(body, 0.5);
+    paper_bounding.exec();
+    EXPECT_TRUE(particles.positions() == start); // from above only: both stay
+
+    SimpleDynamics<SurfaceBounding> bounding(body);
+    bounding.exec(); // dx/20 up a step, along the normal
+    EXPECT_NEAR(level_set.probeSignedDistance(particles.positions()[0]), -0.75 * dx, 0.005 * dx);
+    for (int step = 0; step < 6; ++step)
+        bounding.exec();
+    EXPECT_NEAR(level_set.probeSignedDistance(particles.positions()[0]), -0.5 * dx, 0.01 * dx);
+    EXPECT_NEAR(particles.positions()[0].normalized().dot(direction), 1.0, 1e-4);
+    EXPECT_TRUE(particles.positions()[1] == start[1]);
+}
+
+TEST(Relaxation, SurfaceBoundingLeavesAParticleOfAPartTooThinForTwoLayersWhereItIs)
+{
+    // A plate 2 dx thick: a particle 0.8 dx below one face is 1.2 dx above the other, as much in
+    // the other face's layer as in this one's.
+    const Real dx = 1.0;
+    SPHSystem system(BoundingBox(Vecd::Constant(-6.0), Vecd::Constant(6.0)), dx);
+    auto plate = TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(4.0, 4.0, 1.0), 4);
+    SPHBody body(system, "plate", std::make_shared<LevelSetShape>(plate, dx, 2));
+    body.particles().resize(1);
+    body.particles().positions()[0] = Vecd(0.3, -0.2, 0.2);
+    SimpleDynamics<SurfaceBounding> bounding(body);
+    for (int step = 0; step < 5; ++step)
+        bounding.exec();
+    EXPECT_TRUE(body.particles().positions()[0] == Vecd(0.3, -0.2, 0.2));
+}
+
+TEST(Relaxation, TheFaceLayerOfASlabNotAWholeNumberOfSpacingsThickLiesHalfASpacingDeep)
+{
+    // A slab 5.5 dx thick filled with 5 lattice particles a column: an interior with 10 % fewer
+    // particles than its volume holds, which pulls the faces' layer inwards. Drawn back up, the
+    // layer on the faces (2 dx or more from an edge) lies at dx/2, within the dx/20 by which the
+    // diagnostics count a particle misplaced; bounded from above only, much of it sinks.
+    const Real dx = 1.0;
+    const Vec3d centre(0.0, 0.0, 0.5), half(8.0, 8.0, 2.75);
+    const auto misplaced_fraction = [&](Real surface_layer_depth) {
+        SPHSystem system(BoundingBox(Vecd::Constant(-12.0), Vecd::Constant(12.0)), dx);
+        SPHBody body(system, "slab", std::make_shared<LevelSetShape>(TriangleMeshShape::brick(centre, half, 4), dx));
+        generateLatticeParticles(body);
+        EXPECT_EQ(body.particles().size(), 16u * 16u * 5u);
+        perturbPositions(body.particles(), 0.25 * dx, 5);
+        InnerRelation inner(body);
+        RelaxationOptions options;
+        options.surface_layer_depth = surface_layer_depth;
+        RelaxationStep relaxation(inner, options);
+        for (int step = 0; step < 200; ++step)
+            relaxation.exec();
+        std::size_t on_faces = 0, misplaced = 0;
+        for (const Vecd &p : body.particles().positions())
+        {
+            const Vec3d to_faces = half.array() - (p - centre).array().abs(); // distance to each pair of faces
+            std::array<Real, 3> sorted{to_faces[0], to_faces[1], to_faces[2]};
+            std::sort(sorted.begin(), sorted.end());
+            if (sorted[0] < dx && sorted[1] >= 2.0 * dx)
+            {
+                ++on_faces;
+                misplaced += std::abs(sorted[0] - 0.5 * dx) > 0.05 * dx;
+            }
+        }
+        EXPECT_GT(on_faces, 300u);
+        return double(misplaced) / double(on_faces);
+    };
+    EXPECT_LT(misplaced_fraction(SurfaceBounding::default_surface_layer_depth), 0.01);
+    EXPECT_GT(misplaced_fraction(0.5), 0.2);
 }
 
 TEST(Relaxation, SameSeedAndThreadsGiveTheSamePositions)

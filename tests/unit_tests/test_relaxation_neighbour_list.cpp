@@ -93,7 +93,7 @@ TEST(SurfaceBounding, SkippingDeepParticlesMovesNoParticleDifferently)
     for (std::size_t i = 0; i < start.size(); ++i)
     {
         moved_by_bounding += probing_all[i] != start[i];
-        skipped += phi[i] < -0.5 * sphere.dx - 3.0 * moved;
+        skipped += phi[i] < -bounding.surfaceLayerDepth() - 3.0 * moved;
     }
     EXPECT_GT(moved_by_bounding, 100u); // the test bounds a real surface layer
     EXPECT_GT(skipped, start.size() / 3); // and skips most of the interior

@@ -7,11 +7,15 @@ MultiBodyRelaxation::MultiBodyRelaxation(const std::vector<SPHBody *> &bodies, c
 {
     if (bodies_.size() < 2)
         throw InputError("multi-body relaxation needs at least two bodies");
+    // Bounded from above only: across an interface the other body's particles, not the surface
+    // layer held at -dx/2 of its own shape, fit the two bodies to each other.
+    RelaxationOptions step_options = options;
+    step_options.surface_layer_depth = 0.5;
     for (SPHBody *body : bodies_)
     {
         body->shape(); // throws for a body without a shape
         inner_.push_back(std::make_unique<InnerRelation>(*body));
-        steps_.push_back(std::make_unique<RelaxationStep>(*inner_.back(), options));
+        steps_.push_back(std::make_unique<RelaxationStep>(*inner_.back(), step_options));
         steps_.back()->keepCellListCurrent(); // the other bodies' contact neighbours are found in it
     }
     for (std::size_t a = 0; a < bodies_.size(); ++a)

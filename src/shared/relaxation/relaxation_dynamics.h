@@ -4,7 +4,8 @@
 //   RelaxationTimeStep      dt: the lattice's stable step, once
 //   PositionUpdate          r_i += a_i dt_i^2 / 2, velocity zeroed each step (Eq. 5),
 //                           dt_i = min(dt, 0.25 sqrt(h / |a_i|)), |a| that moves (Eq. 6)
-//   SurfaceBounding         r_i -= (phi_i + dx/2) N_i where phi_i >= -dx/2  (Eq. 9)
+//   SurfaceBounding         r_i -= (phi_i + dx/2) N_i where phi_i >= -dx/2  (Eq. 9),
+//                           and a surface-layer particle that sank below -dx/2 drawn back
 #pragma once
 
 #include "contact_relation.h"
@@ -223,23 +224,36 @@ class PositionUpdate : public LocalDynamics
  *  still follows. Taken at once, a deep step dropped a particle onto the one beneath: where a
  *  particle slides along a tapering part its target changes within a step from the middle of a
  *  thin part to dx/2, 0.2 to 0.5 dx deeper, and the propeller's minimum spacing dipped to 0.5 dx
- *  for a few steps every 10 to 20 steps. */
+ *  for a few steps every 10 to 20 steps.
+ *  The paper's bounding is one-sided, so a surface-layer particle that the interior pulls inward
+ *  sinks below -dx/2 and stays there: under a face whose part is not a whole number of spacings
+ *  thick the interior holds fewer particles than its volume at dx^3 each, and under a convex
+ *  surface the layers below have less area. A particle shallower than `surface_layer_depth` dx,
+ *  in a part reaching at least 2 dx beyond it, is therefore drawn back up to -dx/2, at most dx/20
+ *  a step as on the way down; the next layer, about 1.4 dx deep, is left alone. */
 class SurfaceBounding : public LocalDynamics
 {
   public:
-    explicit SurfaceBounding(SPHBody &body)
+    /** The depth, in dx, down to which a sunk particle counts as the surface layer's. */
+    static constexpr Real default_surface_layer_depth = 0.9;
+
+    /** `surface_layer_depth` 0.5: the paper's bounding, from above only. */
+    explicit SurfaceBounding(SPHBody &body, Real surface_layer_depth = default_surface_layer_depth)
         : LocalDynamics(body), positions_(body.particles().positions()),
           level_set_(body.shape().levelSet()), exact_shape_(body.shape().exactShape()), dx_(body.dx()),
-          half_dx_(0.5 * body.dx()), longest_inward_step_(0.05 * body.dx()) {}
+          half_dx_(0.5 * body.dx()), layer_depth_(std::max(surface_layer_depth, Real(0.5)) * body.dx()),
+          longest_inward_step_(0.05 * body.dx())
+    {
+    }
 
     /** Leave alone, without probing the level set, the particles whose phi before they moved
-     *  (by at most `moved` since) was too deep for them to have reached -dx/2: the level set
+     *  (by at most `moved` since) was too deep for them to have reached the surface layer: the level set
      *  changes by at most sqrt(3) times the distance (trilinear over nodes of a distance), taken
      *  as 3. Most particles of a body are that deep. Null: probe every particle. */
     void skipDeepParticles(const ParticleVariable<Real> *phi_before, Real moved)
     {
         phi_before_ = phi_before;
-        deep_phi_ = -half_dx_ - 3.0 * moved;
+        deep_phi_ = -layer_depth_ - 3.0 * moved;
     }
 
     void update(std::size_t i, Real)
@@ -250,7 +264,11 @@ class SurfaceBounding : public LocalDynamics
         Vecd normal;
         level_set_.probe(positions_[i], phi, normal);
         if (phi < -half_dx_)
+        {
+            if (phi >= -layer_depth_)
+                drawBackUp(positions_[i], phi, normal);
             return;
+        }
         // Where the full step lands on phi = -dx/2 the part is thick enough, and that is all.
         const Vecd full_step_target = positions_[i] - (phi + half_dx_) * normal;
         Real target_phi;
@@ -304,7 +322,25 @@ class SurfaceBounding : public LocalDynamics
         return thickness < dx ? 0.5 * thickness : 0.5 * dx;
     }
 
+    /** The depth, in units of length, down to which a sunk particle is drawn back up. */
+    Real surfaceLayerDepth() const { return layer_depth_; }
+
   private:
+    /** A particle sunk below -dx/2 within the surface layer's depth: up towards -dx/2 by at most
+     *  dx/20, where the part reaches 2 dx beyond it (a thinner part's particles belong to both
+     *  faces) and the step neither passes -dx/2 nor turns into another face's layer. */
+    void drawBackUp(Vecd &position, Real phi, const Vecd &normal) const
+    {
+        if (level_set_.distanceToOppositeSurface(position, normal, 2.0 * dx_) < 2.0 * dx_)
+            return;
+        const Vecd target = position + std::min(-half_dx_ - phi, longest_inward_step_) * normal;
+        Real target_phi;
+        Vecd target_normal;
+        level_set_.probe(target, target_phi, target_normal);
+        if (target_phi > phi && target_phi <= -0.45 * dx_ && target_normal.dot(normal) > 0.5)
+            position = target;
+    }
+
     /** The whole step for an outside particle, which must be inside after bounding; at most
      *  longest_inward_step_ for one already inside. */
     Real inwardStep(Real phi, Real step) const { return phi < 0.0 ? std::min(step, longest_inward_step_) : step; }
@@ -334,7 +370,8 @@ class SurfaceBounding : public LocalDynamics
     const LevelSet &level_set_;
     const Shape &exact_shape_;
     Real dx_, half_dx_;
-    Real longest_inward_step_; // of a particle already inside: dx/20
+    Real layer_depth_;         // see default_surface_layer_depth
+    Real longest_inward_step_; // of a particle already inside, and of one drawn back up: dx/20
     const ParticleVariable<Real> *phi_before_ = nullptr; // see skipDeepParticles
     Real deep_phi_ = 0.0;
 };

@@ -23,6 +23,9 @@ struct RelaxationOptions
     /** The skin of the inner neighbours' Verlet list, in dx (verlet_list.h): rebuilt once some
      *  particle has moved half of it. 0: the cell list, rebuilt at every step. */
     Real neighbour_skin = 0.3;
+    /** Bounding draws a particle that sank below -dx/2, down to this many dx deep, back up (see
+     *  SurfaceBounding); 0.5: the paper's bounding, from above only. */
+    Real surface_layer_depth = SurfaceBounding::default_surface_layer_depth;
 };
 
 /** Wall-clock seconds a RelaxationStep spent in each of its parts, summed over its steps. */
