@@ -80,17 +80,22 @@ inline std::vector<Vecd> bottomGrid(const Vecd &tank_size, Real dx, Real margin)
     return points;
 }
 
-/** The lowest and highest free-surface elevation the wave probe (FreeSurfaceElevation) reads above
- *  the bottom grid. Reads the fluid's cell-linked list, which must be current. */
-inline std::pair<Real, Real> probedSurfaceRange(SPHBody &fluid, const Vecd &tank_size, Real dx, Real margin)
+/** The free-surface elevations the wave probe (FreeSurfaceElevation) reads above the bottom grid:
+ *  their level (mean), lowest, highest, and the largest distance of one from the level. */
+struct ProbedSurface
 {
-    Real low = std::numeric_limits<Real>::max(), high = std::numeric_limits<Real>::lowest();
+    Real level, low, high, largest_deviation;
+};
+
+/** Reads the fluid's cell-linked list, which must be current. */
+inline ProbedSurface probeSurface(SPHBody &fluid, const Vecd &tank_size, Real dx, Real margin)
+{
+    std::vector<Real> elevations;
     for (const Vecd &point : bottomGrid(tank_size, dx, margin))
-    {
-        const Real elevation = FreeSurfaceElevation(fluid, point).measure();
-        low = std::min(low, elevation), high = std::max(high, elevation);
-    }
-    return {low, high};
+        elevations.push_back(FreeSurfaceElevation(fluid, point).measure());
+    const auto [low, high] = std::minmax_element(elevations.begin(), elevations.end());
+    const Real level = std::accumulate(elevations.begin(), elevations.end(), 0.0) / Real(elevations.size());
+    return {level, *low, *high, std::max(level - *low, *high - level)};
 }
 
 inline int run(int argc, char *argv[], const CaseSetup &setup)
@@ -251,7 +256,7 @@ try
     // Columns two spacings wide: a body-fitted surface layer has a particle in each.
     const auto [surface_low, surface_high] = surfaceHeightRange(water.particles(), 2.0 * dx);
     water.updateCellLinkedList();
-    const auto [probed_low, probed_high] = probedSurfaceRange(water, setup.tank_size, dx, water.kernel().cutoffRadius());
+    const ProbedSurface probed = probeSurface(water, setup.tank_size, dx, water.kernel().cutoffRadius());
     water_complex.update();
     const Real arrangement_consistency = ReduceDynamics<ArrangementGradientConsistency>(water_complex).exec();
     const Real lattice_consistency = latticeGradientConsistency(water.kernel(), dx);
@@ -280,8 +285,9 @@ try
               << lattice_consistency << ")\n"
               << "  RMS speed " << rms << " m/s = " << rms / u_ref << " sqrt(gH) (the issue's aim 1e-3: "
               << (rms / u_ref < 1e-3 ? "met" : "not met") << ")\n"
-              << "  free surface (wave probes every dx, a kernel's reach from the walls) from " << probed_low << " to "
-              << probed_high << " m: flat within " << (probed_high - probed_low) / dx << " dx; top particles from "
+              << "  free surface (wave probes every dx, a kernel's reach from the walls) at " << probed.level
+              << " m, every probe within " << probed.largest_deviation / dx << " dx of it (from " << probed.low << " to "
+              << probed.high << " m, a range of " << (probed.high - probed.low) / dx << " dx); top particles from "
               << surface_low << " to " << surface_high << " m, within " << (surface_high - surface_low) / dx << " dx\n"
               << "  particles lost " << lost << "; largest energy growth from 1 s after settling "
               << (watched > 0 ? std::to_string(largest_energy_growth) + " J (of " +
@@ -307,10 +313,8 @@ try
     quality.expectAtMost("bottom pressure error at the centre (fraction of rho0 g H)", centre_error, pressure_bound);
     quality.expectAtMost("bottom pressure error, mean over the bottom (fraction of rho0 g H)", mean_error, pressure_bound);
     quality.expectAtMost("RMS speed / sqrt(gH)", rms / u_ref, rms_bound);
-    // The kernel-sum surface of a relaxed, disordered arrangement: its top particles do not lie
-    // level, and the kernel smooths their spread only in part; the 0.1 dx is the aim,
-    // twice it the bound.
-    quality.expectAtMost("free-surface (probed) height range / dx", (probed_high - probed_low) / dx, 0.2);
+    // Flat within the 0.1 dx: no probe farther than that from the surface's level.
+    quality.expectAtMost("free surface (probed): largest distance from its level / dx", probed.largest_deviation / dx, 0.1);
     quality.expectAtMost("particles lost", double(lost), 0.0);
     quality.expectAtMost("energy growth from 1 s after settling (J)", largest_energy_growth, noise_energy);
     return quality.report(std::cout);

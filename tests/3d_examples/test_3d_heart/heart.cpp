@@ -16,8 +16,8 @@ int main(int argc, char *argv[])
     heart.coarse_resolution = 100;       // dx = 1: about 123 k, 3 across the thinnest (atrial) wall
     heart.level_set_refinement = 1;      // the walls are several dx thick
     // D_avg against the mesh at 1.5 times what the method reaches at each resolution (README).
-    heart.coarse_bounds.max_surface_distance = 0.011;
-    heart.bounds.max_surface_distance = 0.011;
+    heart.coarse_bounds.max_surface_distance = 0.0075;
+    heart.bounds.max_surface_distance = 0.007;
     heart.coarse_bounds.min_spacing = 0.75;
     heart.bounds.min_spacing = 0.75;
     heart.slice = bodyfit::SlicePlane{1, 0.0, 0.5}; // the x-z plane: a long-axis cut through all four chambers

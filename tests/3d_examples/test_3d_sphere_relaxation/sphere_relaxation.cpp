@@ -22,12 +22,13 @@ try
     defaults.resolution = 20;
     defaults.steps = 200;
     CommandLine command_line("Relaxes particles in a sphere of radius 40 (R/dx = --resolution).", defaults);
-    bool check = false, no_correction = false, no_repulsion = false;
+    bool check = false, no_correction = false, no_repulsion = false, one_sided = false;
     std::string reload;
     command_line.addOptions()                                                                      //
         ("check", po::bool_switch(&check), "exit 1 unless the relaxed particles meet the quality bounds") //
         ("no-level-set-correction", po::bool_switch(&no_correction), "relax by the particle sum alone")   //
         ("no-close-range-repulsion", po::bool_switch(&no_repulsion), "the kernel's push alone, as in Eq. 4") //
+        ("one-sided-bounding", po::bool_switch(&one_sided), "the paper's surface bounding, from above only: a surface-layer particle that sank below -dx/2 stays there") //
         ("reload", po::value<std::string>(&reload), "start from this reload file, not the lattice");
     if (!command_line.parse(argc, argv))
         return 0;
@@ -61,6 +62,8 @@ try
     RelaxationOptions relaxation_options;
     relaxation_options.level_set_correction = !no_correction;
     relaxation_options.close_range_repulsion = !no_repulsion;
+    if (one_sided)
+        relaxation_options.surface_layer_depth = 0.5;
     RelaxationStep relaxation(inner, relaxation_options);
     const DiagnosticsHistory history = relaxToEquilibrium(relaxation, inner, run, std::cout);
     const double relaxation_seconds = timer.lap();
@@ -94,9 +97,9 @@ try
     quality.expectAtMost("particles outside the sphere", double(outside), 0.0);
     // D_avg against the mesh: 1.5 times what 200 steps reach at each resolution (the finer the
     // spacing, the more steps the surface layer needs to settle); the 0.003 elsewhere.
-    const double d_avg_bound = run.resolution == 20   ? 0.0017
-                               : run.resolution == 40 ? 0.0029
-                               : run.resolution == 80 ? 0.0040
+    const double d_avg_bound = run.resolution == 20   ? 0.00035
+                               : run.resolution == 40 ? 0.00064
+                               : run.resolution == 80 ? 0.0014
                                                       : 0.003;
     quality.expectAtMost("D_avg / dx against the mesh", end.surface_distance_exact, d_avg_bound);
     quality.expectAtMost("spacing std / mean", end.spacing_relative_std, 0.04);

@@ -16,8 +16,8 @@ int main(int argc, char *argv[])
     stent.coarse_resolution = 80;      // dx = 0.04 mm: about 72 k, 3 across the wall
     stent.level_set_refinement = 2;
     // D_avg against the mesh at 1.5 times what the method reaches at each resolution (README).
-    stent.coarse_bounds.max_surface_distance = 0.012;
-    stent.bounds.max_surface_distance = 0.007;
+    stent.coarse_bounds.max_surface_distance = 0.011;
+    stent.bounds.max_surface_distance = 0.005;
     stent.coarse_bounds.min_spacing = 0.75;
     stent.bounds.min_spacing = 0.75;
     stent.slice = bodyfit::SlicePlane{2, 7.64, 0.5}; // across the axis, through the end band
