@@ -29,7 +29,7 @@ class ObserverBridge : public RelaxationObserver
     void stepDone(int step, Real interior_residual, const DiagnosticsHistory &history, bool measured) override
     {
         const RelaxationDiagnostics &last = history.rows().back();
-        observer_.step(step, last.surface_distance, measured ? last.residual_interior : interior_residual, measured);
+        observer_.step(step, last.surface_distance_exact, measured ? last.residual_interior : interior_residual, measured);
     }
 
   private:

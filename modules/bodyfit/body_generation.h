@@ -78,8 +78,9 @@ class GenerationObserver
     /** A stage is done (the mesh read, the level set built, the particles made, ...). */
     virtual void note(const std::string &) {}
     virtual void relaxationStarting() {}
-    /** After every relaxation step: d_avg is the latest measured D_avg/dx, residual the interior
-     *  residual; milestone: the diagnostics were measured at this step (~10 % of the steps). */
+    /** After every relaxation step: d_avg is the latest measured D_avg/dx against the mesh,
+     *  residual the interior residual; milestone: the diagnostics were measured at this step
+     *  (~10 % of the steps). */
     virtual void step(int /*step*/, double /*d_avg*/, double /*residual*/, bool /*milestone*/) {}
     virtual void relaxationFinished() {}
 };
