@@ -172,13 +172,24 @@ TEST(Relaxation, LatticeFillsTheSphereWithTheExpectedCount)
     }
 }
 
-TEST(Relaxation, SurfaceBoundingPutsAnOutsideParticleOnTheHalfSpacingSurfaceAndAnInsideOneStepByStep)
+namespace
+{
+/** A few particles placed by hand near the surface of a sphere of radius 5 at dx = 0.5. */
+struct ParticlesNearASphere
 {
     const Real dx = 0.5, radius = 5.0;
-    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
-    SPHBody body(system, "sphere", sphereLevelSet(radius, dx));
+    SPHSystem system{BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx};
+    SPHBody body{system, "sphere", sphereLevelSet(radius, dx)};
+    explicit ParticlesNearASphere(std::size_t count) { body.particles().resize(count); }
+};
+} // namespace
+
+TEST(Relaxation, SurfaceBoundingPutsAnOutsideParticleOnTheHalfSpacingSurfaceAndAnInsideOneStepByStep)
+{
+    ParticlesNearASphere sphere(3);
+    const Real dx = sphere.dx, radius = sphere.radius;
+    SPHBody &body = sphere.body;
     BaseParticles &particles = body.particles();
-    particles.resize(3);
     const Vecd direction = Vecd(1.0, 2.0, -0.5).normalized();
     particles.positions()[0] = (radius + 0.3 * dx) * direction;  // outside
     particles.positions()[1] = (radius - 0.2 * dx) * direction;  // inside, beyond -dx/2
@@ -200,11 +211,10 @@ TEST(Relaxation, SurfaceBoundingPutsAnOutsideParticleOnTheHalfSpacingSurfaceAndA
 
 TEST(Relaxation, SurfaceBoundingDrawsASunkParticleBackUpAndLeavesTheNextLayerAlone)
 {
-    const Real dx = 0.5, radius = 5.0;
-    SPHSystem system(BoundingBox(Vecd::Constant(-10.0), Vecd::Constant(10.0)), dx);
-    SPHBody body(system, "sphere", sphereLevelSet(radius, dx));
+    ParticlesNearASphere sphere(2);
+    const Real dx = sphere.dx, radius = sphere.radius;
+    SPHBody &body = sphere.body;
     BaseParticles &particles = body.particles();
-    particles.resize(2);
     const Vecd direction = Vecd(-0.5, 1.0, 2.0).normalized();
     const LevelSet &level_set = body.shape().levelSet();
     const auto place = [&](std::size_t i, Real depth) { // at phi = -depth along the direction
@@ -231,8 +241,8 @@ TEST(Relaxation, SurfaceBoundingDrawsASunkParticleBackUpAndLeavesTheNextLayerAlo
 
 TEST(Relaxation, SurfaceBoundingLeavesAParticleOfAPartTooThinForTwoLayersWhereItIs)
 {
-    // A plate 2 dx thick: a particle 0.8 dx below one face is 1.2 dx above the other, as much in
-    // the other face's layer as in this one's.
+    // A plate 2 dx thick: a particle 0.8 dx below one face is 1.2 dx above the other, whose
+    // layer, 0.7 dx away, it belongs to as much as to this face's.
     const Real dx = 1.0;
     SPHSystem system(BoundingBox(Vecd::Constant(-6.0), Vecd::Constant(6.0)), dx);
     auto plate = TriangleMeshShape::brick(Vec3d::Zero(), Vec3d(4.0, 4.0, 1.0), 4);

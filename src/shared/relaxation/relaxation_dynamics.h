@@ -229,7 +229,7 @@ class PositionUpdate : public LocalDynamics
  *  sinks below -dx/2 and stays there: under a face whose part is not a whole number of spacings
  *  thick the interior holds fewer particles than its volume at dx^3 each, and under a convex
  *  surface the layers below have less area. A particle shallower than `surface_layer_depth` dx,
- *  in a part reaching at least 2 dx beyond it, is therefore drawn back up to -dx/2, at most dx/20
+ *  in a part reaching at least 1.5 dx beyond it, is therefore drawn back up to -dx/2, at most dx/20
  *  a step as on the way down; the next layer, about 1.4 dx deep, is left alone. */
 class SurfaceBounding : public LocalDynamics
 {
@@ -327,11 +327,12 @@ class SurfaceBounding : public LocalDynamics
 
   private:
     /** A particle sunk below -dx/2 within the surface layer's depth: up towards -dx/2 by at most
-     *  dx/20, where the part reaches 2 dx beyond it (a thinner part's particles belong to both
-     *  faces) and the step neither passes -dx/2 nor turns into another face's layer. */
+     *  dx/20, where the part reaches 1.5 dx beyond it, so that the far face's layer lies a spacing
+     *  or more beyond it (in a thinner part it belongs to both faces' layers), and the step neither
+     *  passes -dx/2 nor turns into another face's layer. */
     void drawBackUp(Vecd &position, Real phi, const Vecd &normal) const
     {
-        if (level_set_.distanceToOppositeSurface(position, normal, 2.0 * dx_) < 2.0 * dx_)
+        if (level_set_.distanceToOppositeSurface(position, normal, 1.5 * dx_) < 1.5 * dx_)
             return;
         const Vecd target = position + std::min(-half_dx_ - phi, longest_inward_step_) * normal;
         Real target_phi;

@@ -18,7 +18,7 @@ int main(int argc, char *argv[])
     // The blades are 1 to 3 dx thick at dx = 0.5 (2 to 4 at the case resolution). D_avg against
     // the mesh at 1.5 times what the method reaches at each resolution (README); the minimum
     // spacing at 0.75 catches pairs jammed across thin blade parts by surface bounding.
-    propeller.coarse_bounds.max_surface_distance = 0.019;
+    propeller.coarse_bounds.max_surface_distance = 0.018;
     propeller.bounds.max_surface_distance = 0.012;
     propeller.coarse_bounds.min_spacing = 0.75;
     propeller.bounds.min_spacing = 0.75;

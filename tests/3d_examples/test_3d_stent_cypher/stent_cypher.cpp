@@ -16,8 +16,8 @@ int main(int argc, char *argv[])
     stent.coarse_resolution = 86;      // dx = 3/86 = 0.0349 mm: about 57 k, 4 across the wall
     stent.level_set_refinement = 2;
     // D_avg against the mesh at 1.5 times what the method reaches at each resolution (README).
-    stent.coarse_bounds.max_surface_distance = 0.0095;
-    stent.bounds.max_surface_distance = 0.0045;
+    stent.coarse_bounds.max_surface_distance = 0.009;
+    stent.bounds.max_surface_distance = 0.0042;
     stent.coarse_bounds.min_spacing = 0.75;
     stent.bounds.min_spacing = 0.75;
     stent.slice = bodyfit::SlicePlane{2, 0.0, 0.5}; // across the axis, through a ring
