@@ -14,9 +14,9 @@ namespace bodyfit
 class MultiBodyRelaxation
 {
   public:
-    /** Bodies whose boxes come within a cut-off of each other see each other's particles. Throws
-     *  InputError for fewer than two bodies or a body without a shape. */
-    /** `options` for every body's step, but for surface_layer_depth: 0.5 here (bounding from above only). */
+    /** Bodies whose boxes come within a cut-off of each other see each other's particles. Every
+     *  body's step takes `options`, but for surface_layer_depth, 0.5 here (bounding from above
+     *  only). Throws InputError for fewer than two bodies or a body without a shape. */
     MultiBodyRelaxation(const std::vector<SPHBody *> &bodies, const RelaxationOptions &options = RelaxationOptions());
 
     /** One step for every body. */

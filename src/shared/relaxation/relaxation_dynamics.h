@@ -229,8 +229,8 @@ class PositionUpdate : public LocalDynamics
  *  sinks below -dx/2 and stays there: under a face whose part is not a whole number of spacings
  *  thick the interior holds fewer particles than its volume at dx^3 each, and under a convex
  *  surface the layers below have less area. A particle shallower than `surface_layer_depth` dx,
- *  in a part reaching at least 1.5 dx beyond it, is therefore drawn back up to -dx/2, at most dx/20
- *  a step as on the way down; the next layer, about 1.4 dx deep, is left alone. */
+ *  in a part reaching at least 1.5 dx beyond it, is therefore drawn back up to -dx/2, at most
+ *  dx/20 a step as on the way down; the next layer, about 1.4 dx deep, is left alone. */
 class SurfaceBounding : public LocalDynamics
 {
   public:
@@ -247,9 +247,9 @@ class SurfaceBounding : public LocalDynamics
     }
 
     /** Leave alone, without probing the level set, the particles whose phi before they moved
-     *  (by at most `moved` since) was too deep for them to have reached the surface layer: the level set
-     *  changes by at most sqrt(3) times the distance (trilinear over nodes of a distance), taken
-     *  as 3. Most particles of a body are that deep. Null: probe every particle. */
+     *  (by at most `moved` since) was too deep for them to have reached the surface layer: the
+     *  level set changes by at most sqrt(3) times the distance (trilinear over nodes of a
+     *  distance), taken as 3. Most particles of a body are that deep. Null: probe every particle. */
     void skipDeepParticles(const ParticleVariable<Real> *phi_before, Real moved)
     {
         phi_before_ = phi_before;
@@ -328,8 +328,8 @@ class SurfaceBounding : public LocalDynamics
   private:
     /** A particle sunk below -dx/2 within the surface layer's depth: up towards -dx/2 by at most
      *  dx/20, where the part reaches 1.5 dx beyond it, so that the far face's layer lies a spacing
-     *  or more beyond it (in a thinner part it belongs to both faces' layers), and the step neither
-     *  passes -dx/2 nor turns into another face's layer. */
+     *  or more away (in a thinner part the particle belongs to both faces' layers), and where the
+     *  step neither passes -dx/2 nor turns into another face's layer. */
     void drawBackUp(Vecd &position, Real phi, const Vecd &normal) const
     {
         if (level_set_.distanceToOppositeSurface(position, normal, 1.5 * dx_) < 1.5 * dx_)

@@ -13,7 +13,8 @@ RelaxationStep::RelaxationStep(InnerRelation &inner, const RelaxationOptions &op
                     options.close_range_repulsion ? CloseRangeRepulsion::standard(inner.body().dx())
                                                   : CloseRangeRepulsion::off()),
       time_step_(RelaxationTimeStep::stableTimeStep(inner.body().kernel(), inner.body().dx())),
-      position_update_(inner.body()), surface_bounding_(inner.body(), options.surface_layer_depth), interior_residual_(inner.body())
+      position_update_(inner.body()), surface_bounding_(inner.body(), options.surface_layer_depth),
+      interior_residual_(inner.body())
 {
     if (!(options.neighbour_skin >= 0.0) || !std::isfinite(options.neighbour_skin))
         throw InputError("relaxation: the neighbour skin must be a non-negative number of dx");
