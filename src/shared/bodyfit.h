@@ -23,6 +23,7 @@
 #include "particle_dynamics.h"
 #include "relaxation_loop.h"
 #include "relaxation_step.h"
+#include "relaxation_switches.h"
 
 #include "relaxation_diagnostics.h"
 #include "run_summary.h"

@@ -22,14 +22,13 @@ try
     defaults.resolution = 20;
     defaults.steps = 200;
     CommandLine command_line("Relaxes particles in a sphere of radius 40 (R/dx = --resolution).", defaults);
-    bool check = false, no_correction = false, no_repulsion = false, one_sided = false;
+    bool check = false;
+    RelaxationSwitches switches;
     std::string reload;
     command_line.addOptions()                                                                      //
         ("check", po::bool_switch(&check), "exit 1 unless the relaxed particles meet the quality bounds") //
-        ("no-level-set-correction", po::bool_switch(&no_correction), "relax by the particle sum alone")   //
-        ("no-close-range-repulsion", po::bool_switch(&no_repulsion), "the kernel's push alone, as in Eq. 4") //
-        ("one-sided-bounding", po::bool_switch(&one_sided), "the paper's surface bounding, from above only: a surface-layer particle that sank below -dx/2 stays there") //
         ("reload", po::value<std::string>(&reload), "start from this reload file, not the lattice");
+    switches.addTo(command_line);
     if (!command_line.parse(argc, argv))
         return 0;
     const RunOptions &run = command_line.options();
@@ -59,12 +58,7 @@ try
 
     // 4.-6. Relaxation steps: neighbours, repulsion, time step, position update, surface bounding.
     InnerRelation inner(body);
-    RelaxationOptions relaxation_options;
-    relaxation_options.level_set_correction = !no_correction;
-    relaxation_options.close_range_repulsion = !no_repulsion;
-    if (one_sided)
-        relaxation_options.surface_layer_depth = 0.5;
-    RelaxationStep relaxation(inner, relaxation_options);
+    RelaxationStep relaxation(inner, switches.options());
     const DiagnosticsHistory history = relaxToEquilibrium(relaxation, inner, run, std::cout);
     const double relaxation_seconds = timer.lap();
     writeRelaxationOutput(body, history, "sphere");
