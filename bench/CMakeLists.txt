@@ -8,12 +8,9 @@ add_executable(bench_fluid bench_fluid.cpp)
 target_link_libraries(bench_fluid PRIVATE bodyfit2d)
 add_executable(bench_fluid_3d bench_fluid.cpp)
 target_link_libraries(bench_fluid_3d PRIVATE bodyfit)
-# The 2-D OWSC case's time stepping (its bodies and simulate() from the case's headers).
+# The OWSC case's time stepping (the library's OwscBodies and simulate(), as the case programs run
+# them), in 2-D and on the coarse 3-D tank.
 add_executable(bench_owsc bench_owsc.cpp)
-target_include_directories(bench_owsc PRIVATE ${PROJECT_SOURCE_DIR}/tests/2d_examples/test_2d_owsc)
 target_link_libraries(bench_owsc PRIVATE bodyfit2d)
-# The same on the coarse 3-D tank (its shapes from tests/3d_examples/test_3d_owsc).
 add_executable(bench_owsc_3d bench_owsc.cpp)
-target_include_directories(bench_owsc_3d PRIVATE ${PROJECT_SOURCE_DIR}/tests/3d_examples/test_3d_owsc
-                                                 ${PROJECT_SOURCE_DIR}/tests/2d_examples/test_2d_owsc)
 target_link_libraries(bench_owsc_3d PRIVATE bodyfit3d bodyfit_repository_assets)

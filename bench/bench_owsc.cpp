@@ -1,16 +1,21 @@
-// OWSC benchmark: the lattice run of tests/2d_examples/test_2d_owsc (the case's own bodies and
-// simulate(), dx = 0.03 m by default: the paper's spacing and SPHinXsys's 2-D OWSC case) with 1
+// OWSC benchmark: the lattice run of the OWSC case (the library's OwscBodies and simulate(), as
+// test_2d_owsc runs them; dx = 0.03 m by default: the paper's spacing and SPHinXsys's 2-D OWSC case) with 1
 // and 2 threads; bench_owsc_3d is the same program on the 3-D tank (--resolution 2: dx = 0.06 m). Reports the wall time of the time stepping (set-up and output excluded, as in
 // SPHinXsys's figure), acoustic particle-steps per second over all particles, the share of the
 // wall time Simbody takes, and the peak resident bytes per particle.
+#include "lattice_generator.h"
 #include "memory_estimate.h"
-#include "owsc_simulation.h"
+#include "owsc_run.h"
 
+#include <boost/program_options.hpp>
+
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
-using namespace owsc;
+using namespace bodyfit;
+using namespace bodyfit::owsc;
 namespace po = boost::program_options;
 
 int main(int argc, char *argv[])
@@ -47,7 +52,9 @@ try
             generateLatticeParticles(*body);
         RunSettings settings;
         settings.end_time = end_time, settings.settle = settle;
-        const OwscRecord record = simulate(bodies, settings, output + "/owsc_" + item + "_threads.csv", "", "");
+        RunFiles files;
+        files.csv = output + "/owsc_" + item + "_threads.csv";
+        const OwscRecord record = simulate(bodies, settings, files);
         const double particles = double(bodies.water.particles().size() + bodies.solidParticles());
         const FluidStepStatistics &st = record.statistics;
         std::cout << std::setprecision(4) << threads << " thread(s): " << particles << " particles, " << st.acoustic_steps

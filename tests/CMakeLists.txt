@@ -17,6 +17,8 @@ gtest_discover_tests(bodyfit_unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY
 # The folders of src/shared include each other in one direction only.
 add_test(NAME include_cycles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_include_cycles.sh
   ${CMAKE_SOURCE_DIR}/src/shared)
+# Every case folder builds from its own files and the library: none includes another's.
+add_test(NAME case_folders_self_contained COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_case_folders.sh ${CMAKE_SOURCE_DIR})
 
 add_subdirectory(3d_examples)
 add_subdirectory(2d_examples)

@@ -1,7 +1,5 @@
-# Case programs: each folder is one case; the CAD-geometry cases share one driver.
-add_library(bodyfit_cad_case STATIC common/cad_body_case.cpp)
-target_include_directories(bodyfit_cad_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(bodyfit_cad_case PUBLIC bodyfit)
+# Case programs: each folder is one case; the CAD-geometry cases run the library's
+# runCadBodyCase (src/for_3D_build/validation/cad_body_case.h).
 
 add_subdirectory(test_3d_sphere_relaxation)
 add_subdirectory(test_3d_hydrostatic_tank)
@@ -10,7 +8,7 @@ add_subdirectory(test_3d_dambreak)
 # bodyfit_add_cad_case(NAME SOURCE): the program test_3d_NAME and its regression test at --coarse.
 function(bodyfit_add_cad_case name source)
   add_executable(test_3d_${name} ${source})
-  target_link_libraries(test_3d_${name} PRIVATE bodyfit_cad_case bodyfit_repository_assets)
+  target_link_libraries(test_3d_${name} PRIVATE bodyfit3d bodyfit_repository_assets)
   add_test(NAME ${name}_coarse
            COMMAND test_3d_${name} --coarse --check --output ${CMAKE_CURRENT_BINARY_DIR}/output/${name})
   set_tests_properties(${name}_coarse PROPERTIES LABELS "case;regression")

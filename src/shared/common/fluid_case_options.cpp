@@ -19,10 +19,11 @@ RunOptions runDefaults(int resolution, const std::string &output)
 } // namespace
 
 FluidCaseCommandLine::FluidCaseCommandLine(const std::string &program_description, int resolution,
-                                           const std::string &output, double end_time, const std::string &time_unit)
+                                           const std::string &output, double end_time, const std::string &time_unit,
+                                           double sample)
     : CommandLine(program_description, runDefaults(resolution, output))
 {
-    fluid_.end_time = end_time;
+    fluid_.end_time = end_time, fluid_.sample = sample;
     addOptions()                                                                                           //
         ("check", po::bool_switch(&fluid_.check), "exit 1 unless the results meet the case's bounds")     //
         ("dry-run", po::bool_switch(&fluid_.dry_run), "print particle counts, memory and estimated steps, then exit") //

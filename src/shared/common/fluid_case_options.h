@@ -21,10 +21,10 @@ struct FluidCaseOptions
 class FluidCaseCommandLine : public CommandLine
 {
   public:
-    /** The case's default --resolution, --output and --end-time; time_unit names the unit of
-     *  --end-time and --sample in the help ("s", "t sqrt(g/H)"). */
+    /** The case's default --resolution, --output, --end-time and --sample; time_unit names the
+     *  unit of --end-time and --sample in the help ("s", "t sqrt(g/H)"). */
     FluidCaseCommandLine(const std::string &program_description, int resolution, const std::string &output,
-                         double end_time, const std::string &time_unit);
+                         double end_time, const std::string &time_unit, double sample = FluidCaseOptions{}.sample);
     /** As CommandLine::parse, then requireValidFluidCaseOptions. */
     bool parse(int argc, char *argv[]);
     const FluidCaseOptions &fluidOptions() const { return fluid_; }

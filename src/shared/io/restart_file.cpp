@@ -18,7 +18,16 @@ namespace
 static_assert(sizeof(Real) == 8 && std::numeric_limits<Real>::is_iec559, "Real must be an IEEE 754 double");
 
 constexpr char kMagic[16] = "BODYFIT-RESTART"; // 15 characters and the terminating zero
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
+constexpr std::size_t kHashBytes = 8;
+
+std::uint64_t fnv1a(const char *data, std::size_t size)
+{
+    std::uint64_t hash = 14695981039346656037ull;
+    for (std::size_t k = 0; k < size; ++k)
+        hash = (hash ^ static_cast<unsigned char>(data[k])) * 1099511628211ull;
+    return hash;
+}
 
 class ByteWriter
 {
@@ -239,6 +248,14 @@ Real RestartState::value(const std::string &name) const
     throw InputError("the restart file has no value '" + name + "'");
 }
 
+const std::vector<Real> &RestartState::seriesNamed(const std::string &name) const
+{
+    for (const auto &[key, values] : series)
+        if (key == name)
+            return values;
+    throw InputError("the restart file has no series '" + name + "'");
+}
+
 void writeRestartFile(const std::string &path, const SPHSystem &system, const RestartState &state)
 {
     ByteWriter writer;
@@ -263,6 +280,20 @@ void writeRestartFile(const std::string &path, const SPHSystem &system, const Re
         writer.text(name);
         writer.real(value);
     }
+    writer.u32(static_cast<std::uint32_t>(state.identity.size()));
+    for (const auto &[name, value] : state.identity)
+    {
+        writer.text(name);
+        writer.text(value);
+    }
+    writer.u32(static_cast<std::uint32_t>(state.series.size()));
+    for (const auto &[name, values] : state.series)
+    {
+        writer.text(name);
+        writer.u64(values.size());
+        for (const Real value : values)
+            writer.real(value);
+    }
     writer.u32(static_cast<std::uint32_t>(system.bodies().size()));
     for (const SPHBody *body : system.bodies())
     {
@@ -274,6 +305,7 @@ void writeRestartFile(const std::string &path, const SPHSystem &system, const Re
         writeVariables<Vecd>(writer, body->particles());
         writeVariables<Matd>(writer, body->particles());
     }
+    writer.u64(fnv1a(writer.bytes().data(), writer.bytes().size()));
     AtomicFileWriter file(path);
     file.stream().write(writer.bytes().data(), static_cast<std::streamsize>(writer.bytes().size()));
     file.commit();
@@ -292,12 +324,21 @@ RestartState readRestartFile(const std::string &path, SPHSystem &system)
     if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
         throw InputError(what + " is not a bodyfit restart file (it does not start with \"BODYFIT-RESTART\")");
 
-    ByteReader reader(bytes, what);
-    reader.unsignedBytes(8), reader.unsignedBytes(8); // the magic
-    const std::uint32_t version = reader.u32();
+    ByteReader header(bytes, what);
+    header.unsignedBytes(8), header.unsignedBytes(8); // the magic
+    const std::uint32_t version = header.u32();
     if (version != kVersion)
         throw InputError(what + " has format version " + std::to_string(version) + "; this build reads version " +
-                         std::to_string(kVersion));
+                         std::to_string(kVersion) + ": start the run again without resuming");
+    if (bytes.size() < sizeof(kMagic) + 4 + kHashBytes)
+        throw InputError(what + " is truncated: it ends after " + std::to_string(bytes.size()) + " bytes");
+    const std::vector<char> content(bytes.begin(), bytes.end() - kHashBytes);
+    const std::vector<char> stored_hash(bytes.end() - kHashBytes, bytes.end());
+    if (ByteReader(stored_hash, what).u64() != fnv1a(content.data(), content.size()))
+        throw InputError(what + " is corrupt or truncated: its hash does not match its " + std::to_string(bytes.size()) +
+                         " bytes (it was changed after it was written)");
+    ByteReader reader(content, what);
+    reader.unsignedBytes(8), reader.unsignedBytes(8), reader.u32(); // the magic and the version
     const std::uint32_t dimension = reader.u32();
     if (dimension != static_cast<std::uint32_t>(Dimensions))
         throw InputError(what + " holds a " + std::to_string(dimension) + "-D system but this is a " +
@@ -331,6 +372,25 @@ RestartState readRestartFile(const std::string &path, SPHSystem &system)
         std::string name = reader.text();
         state.values.emplace_back(std::move(name), reader.real());
     }
+    const std::uint32_t identity = reader.u32();
+    for (std::uint32_t k = 0; k < identity; ++k)
+    {
+        std::string name = reader.text();
+        state.identity.emplace_back(std::move(name), reader.text());
+    }
+    const std::uint32_t series = reader.u32();
+    for (std::uint32_t k = 0; k < series; ++k)
+    {
+        std::string name = reader.text();
+        const std::uint64_t length = reader.u64();
+        if (length > content.size() / 8)
+            throw InputError(what + " is corrupt: series '" + name + "' declares " + std::to_string(length) +
+                             " values, more than the file can hold");
+        std::vector<Real> values(length);
+        for (Real &value : values)
+            value = reader.real();
+        state.series.emplace_back(std::move(name), std::move(values));
+    }
 
     const std::uint32_t body_count = reader.u32();
     const auto &bodies = system.bodies();
@@ -348,7 +408,7 @@ RestartState readRestartFile(const std::string &path, SPHSystem &system)
                              "', but this system's is the " + roleName(body.role()) + " body '" + body.name() +
                              "': it belongs to another system");
         data[b].particles = reader.u64();
-        if (data[b].particles > bytes.size())
+        if (data[b].particles > content.size())
             throw InputError(what + " is corrupt: body '" + name + "' declares " + std::to_string(data[b].particles) +
                              " particles, more than the file's " + std::to_string(bytes.size()) + " bytes can hold");
         readVariables<int>(reader, body, data[b], what);

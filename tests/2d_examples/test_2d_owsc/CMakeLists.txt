@@ -1,8 +1,7 @@
 add_executable(test_2d_owsc owsc_2d.cpp)
-target_include_directories(test_2d_owsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_2d_owsc PRIVATE bodyfit2d)
 # CI: dx = 0.04 m (3 particles across the flap), 1 s settling and 12 s of waves, lattice and
-# body-fitted, the stroke calibrated in the empty tank first; bounds in owsc_case.h (checkFigures).
+# body-fitted, the stroke calibrated in the empty tank first; bounds in owsc_report.cpp (checkFigures).
 add_test(NAME owsc_2d COMMAND test_2d_owsc --resolution 3 --check --threads 2 --output ${CMAKE_CURRENT_BINARY_DIR}/output)
 set_tests_properties(owsc_2d PROPERTIES LABELS "case;regression;fluid" TIMEOUT 900)
 # The coupling in still water: the flap, held upright by buoyancy, stays at rest.

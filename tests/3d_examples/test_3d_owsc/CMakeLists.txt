@@ -1,6 +1,4 @@
 add_executable(test_3d_owsc owsc_3d.cpp)
-# This folder's owsc_shapes.h first, then the 2-D case's headers.
-target_include_directories(test_3d_owsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/2d_examples/test_2d_owsc)
 target_link_libraries(test_3d_owsc PRIVATE bodyfit3d bodyfit_repository_assets)
 # The paper's spacing: the counts, memory and time it would take (about 1.5 million water and
 # 0.6 million solid particles).

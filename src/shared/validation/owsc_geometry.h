@@ -4,16 +4,16 @@
 // to the end. A flap 0.12 m thick (x) and 0.48 m tall from y = 0.315, its front face at
 // x = 7.86, with a rounded bottom (a half disc of radius 0.06 about the hinge at (7.92, 0.315))
 // above a base block from the bed to y = 0.255; 1.04 m wide, centred across the 4.58 m tank (z, in
-// 3-D). Walls 4 dx thick. The shapes of the bodies are owsc_shapes.h's, one per dimension.
+// 3-D). Walls 4 dx thick. The shapes of the bodies are owsc_shapes.h's, one per dimension
+// (src/for_2D_build/geometry, src/for_3D_build/geometry).
 #pragma once
 
-#include "bodyfit.h"
+#include "bounding_box.h"
 
 #include <cmath>
 
-namespace owsc
+namespace bodyfit::owsc
 {
-using namespace bodyfit;
 
 struct OwscGeometry
 {
@@ -76,4 +76,4 @@ struct OwscGeometry
     }
 
 };
-} // namespace owsc
+} // namespace bodyfit::owsc

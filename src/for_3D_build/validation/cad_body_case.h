@@ -1,7 +1,7 @@
 // The story every CAD-geometry case tells, written once: read the mesh (repaired, thin parts
 // reported), build its level set, fill it with perturbed lattice particles, relax them, write the
 // particles, the history and a slice picture, and with --check assert the quality bounds.
-// A case program only describes its geometry (see ../test_3d_propeller/propeller.cpp).
+// A case program only describes its geometry (see tests/3d_examples/test_3d_propeller/propeller.cpp).
 #pragma once
 
 #include "bodyfit.h"

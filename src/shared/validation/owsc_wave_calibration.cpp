@@ -1,14 +1,7 @@
-// The piston's stroke calibrated in the empty tank, as a flume is calibrated before the model goes
-// in: lattice runs without flap or base, at the case's spacing, kernel and sound speed, until WP04 sees
-// the target height (calibrateWaveHeight). Biesel's stroke makes the target at the piston, but the
-// waves lose height on the way to WP04. The gain is kept in <output>/wave_calibration_dx<dx>.txt
-// with the wave, spacing and kernel it belongs to, and reused while they match.
-#pragma once
-
+#include "owsc_wave_calibration.h"
 #include "atomic_file.h"
-#include "owsc_analysis.h"
-#include "owsc_bodies.h"
-#include "owsc_simulation.h"
+#include "lattice_generator.h"
+#include "periodic_signal.h"
 #include "wave_height_calibration.h"
 
 #include <cmath>
@@ -18,25 +11,28 @@
 #include <map>
 #include <sstream>
 
-namespace owsc
+namespace bodyfit::owsc
 {
-/** The start of WP04's whole periods: after the first wave has passed it at the group velocity,
- *  plus one period. */
-inline Real wp04From(const RunSettings &s)
+namespace
 {
-    return s.settle + 3.99 / groupVelocity(2.0 * M_PI / s.period, OwscGeometry::depth, OwscGeometry::g) + s.period;
-}
-
 /** What a calibration belongs to; a kept gain is reused only for the same. */
-inline std::map<std::string, Real> calibrationKey(const RunSettings &s, Real dx, Real c0)
+std::map<std::string, Real> calibrationKey(const RunSettings &s, Real dx, Real c0)
 {
     return {{"wave_height", s.wave_height}, {"period", s.period}, {"settle", s.settle}, {"dx", dx}, {"c0", c0},
             {"smoothing_ratio", s.smoothing_ratio}};
 }
 
-inline bool readKeptGain(const std::string &path, const std::map<std::string, Real> &key, Real &gain)
+/** The gains a calibration can give: up to calibrateWaveHeight's largest, and down to a third of
+ *  linear theory's stroke (waves three times higher than Biesel's, which no dissipative run makes). */
+constexpr Real min_kept_gain = 1.0 / 3.0, max_kept_gain = 3.0;
+
+/** A kept gain for the same key; a gain outside what a calibration gives (an edited or corrupt
+ *  file) is refused. */
+bool readKeptGain(const std::string &path, const std::map<std::string, Real> &key, Real &gain)
 {
     std::ifstream in(path);
+    if (!in)
+        return false;
     std::map<std::string, Real> kept;
     std::string name;
     for (Real value; in >> name >> value;)
@@ -44,15 +40,16 @@ inline bool readKeptGain(const std::string &path, const std::map<std::string, Re
     for (const auto &[k, v] : key)
         if (!kept.count(k) || std::abs(kept[k] - v) > 1e-9 * std::abs(v))
             return false;
-    if (!kept.count("stroke_gain") || !(kept["stroke_gain"] > 0.0))
-        return false;
+    if (!kept.count("stroke_gain") || !(kept["stroke_gain"] >= min_kept_gain && kept["stroke_gain"] <= max_kept_gain))
+        throw InputError("the wave calibration '" + path + "' holds no stroke gain in [" + std::to_string(min_kept_gain) +
+                         ", " + std::to_string(max_kept_gain) + "] (edited or corrupt): delete it, or run with --regenerate");
     gain = kept["stroke_gain"];
     return true;
 }
+} // namespace
 
-/** The stroke gain that makes settings.wave_height at WP04 in the empty tank, within 3 %. */
-inline Real calibratedStrokeGain(const RunSettings &settings, Real dx, Real c0, int threads, const std::string &output,
-                                 bool regenerate)
+Real calibratedStrokeGain(const RunSettings &settings, Real dx, Real c0, int threads, const std::string &output,
+                          bool regenerate)
 {
     const std::string path = output + "/wave_calibration_dx" + std::to_string(dx) + ".txt";
     const auto key = calibrationKey(settings, dx, c0);
@@ -74,13 +71,15 @@ inline Real calibratedStrokeGain(const RunSettings &settings, Real dx, Real c0, 
         bodies.generate(InitialParticles::lattice, "", FittingSettings{});
         std::ostringstream csv;
         csv << output << "/wave_calibration/gain_" << std::fixed << std::setprecision(4) << g << ".csv";
-        const OwscRecord record = simulate(bodies, empty, csv.str(), "", "");
+        RunFiles files;
+        files.csv = csv.str();
+        const OwscRecord record = simulate(bodies, empty, files);
         const Real height = periodicFigures(record["time"], record["WP04"], wp04From(empty), empty.end_time, empty.period).height;
         std::cout << std::setprecision(4) << "  wave calibration (empty tank, lattice, to " << empty.end_time
                   << " s): stroke gain " << g << " makes " << height << " m at WP04 (" << record.statistics.seconds << " s wall)\n";
         return height;
     };
-    const WaveHeightCalibration calibration = calibrateWaveHeight(settings.wave_height, height_at_wp04, 0.03);
+    const WaveHeightCalibration calibration = calibrateWaveHeight(settings.wave_height, height_at_wp04, 0.03, 4, max_kept_gain);
     if (!calibration.converged)
         throw std::runtime_error("wave calibration: " + std::to_string(calibration.runs.size()) +
                                  " empty-tank runs did not bring WP04 within 3 % of " + std::to_string(settings.wave_height) +
@@ -93,4 +92,4 @@ inline Real calibratedStrokeGain(const RunSettings &settings, Real dx, Real c0, 
     out.commit();
     return calibration.gain;
 }
-} // namespace owsc
+} // namespace bodyfit::owsc

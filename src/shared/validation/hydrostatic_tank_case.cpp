@@ -1,15 +1,22 @@
-// The hydrostatic tank, in any dimension: water H = 1 m deep at rest in a closed tank (walls 4 dx
-// thick, a box less a box), g = 9.81 m/s^2 along the last axis, c0 = 10 sqrt(gH), h = 1.3 dx. The
-// particles start body-fitted: water and walls relaxed together with the fluid's own kernel (a
-// square lattice under compression is not a stable arrangement and keeps rearranging), then the
-// water compressed along the vertical as the hydrostatic density asks, since density summation
-// recomputes rho from the arrangement. What settling remains is damped over the whole fluid for
-// the first `settle` seconds. The 2-D and 3-D case mains give the tank's size and defaults.
-#pragma once
-
+#include "hydrostatic_tank_case.h"
 #include "arrangement_gradient_consistency.h"
 #include "atomic_file.h"
-#include "bodyfit.h"
+#include "body_part.h"
+#include "box_shape.h"
+#include "command_line.h"
+#include "composite_shape.h"
+#include "fluid_particles.h"
+#include "fluid_run_estimate.h"
+#include "lattice_generator.h"
+#include "level_set_shape.h"
+#include "particle_output.h"
+#include "contact_relation.h"
+#include "inner_relation.h"
+#include "run_summary.h"
+#include "sph_body.h"
+#include "weakly_compressible_fluid.h"
+#include "written_files.h"
+#include "fluid_case_options.h"
 #include "damping_zone.h"
 #include "fluid_energy.h"
 #include "fluid_input_checks.h"
@@ -28,24 +35,14 @@
 #include <map>
 #include <numeric>
 
-namespace hydrostatic_tank
+namespace bodyfit
 {
-using namespace bodyfit;
 namespace po = boost::program_options;
 
-struct CaseSetup
+namespace
 {
-    std::string name;   // the case's name (default output folder output/<name>)
-    Vecd tank_size;     // inside of the tank; water fills it to depth 1 m along the last axis
-    int resolution;     // cells across the water depth, CI default
-    double end_time;    // physical seconds, CI default
-    // --check's bound on the RMS speed over sqrt(gH) with the unlimited dissipation: the
-    // aim of 1e-3 where the case's default resolution meets it, more where it does not.
-    double rms_bound;
-};
-
 /** The lowest and highest of the top particle heights in columns `width` wide (the free surface). */
-inline std::pair<Real, Real> surfaceHeightRange(const BaseParticles &particles, Real width)
+std::pair<Real, Real> surfaceHeightRange(const BaseParticles &particles, Real width)
 {
     std::map<std::vector<long>, Real> top;
     for (const Vecd &p : particles.positions())
@@ -63,7 +60,7 @@ inline std::pair<Real, Real> surfaceHeightRange(const BaseParticles &particles, 
 
 /** Points on the tank's bottom (height 0), a grid of spacing dx kept `margin` from the side walls
  *  (where the kernel sum misses the fluid the wall stands for). */
-inline std::vector<Vecd> bottomGrid(const Vecd &tank_size, Real dx, Real margin)
+std::vector<Vecd> bottomGrid(const Vecd &tank_size, Real dx, Real margin)
 {
     std::vector<Vecd> points;
     const int n = int(std::floor((tank_size[0] - 2.0 * margin) / dx + 1e-9)) + 1;
@@ -88,7 +85,7 @@ struct ProbedSurface
 };
 
 /** Reads the fluid's cell-linked list, which must be current. */
-inline ProbedSurface probeSurface(SPHBody &fluid, const Vecd &tank_size, Real dx, Real margin)
+ProbedSurface probeSurface(SPHBody &fluid, const Vecd &tank_size, Real dx, Real margin)
 {
     std::vector<Real> elevations;
     for (const Vecd &point : bottomGrid(tank_size, dx, margin))
@@ -98,22 +95,18 @@ inline ProbedSurface probeSurface(SPHBody &fluid, const Vecd &tank_size, Real dx
     return {level, *low, *high, std::max(level - *low, *high - level)};
 }
 
-inline int run(int argc, char *argv[], const CaseSetup &setup)
+} // namespace
+
+int runHydrostaticTankCase(int argc, char *argv[], const HydrostaticTankSetup &setup)
 try
 {
-    RunOptions defaults;
-    defaults.resolution = setup.resolution;
-    defaults.output = "output/" + setup.name;
-    CommandLine command_line("Hydrostatic tank: water 1 m deep settling under gravity (H/dx = --resolution).",
-                             defaults);
-    bool check = false, dry_run = false, riemann_limiter = false;
+    FluidCaseCommandLine command_line("Hydrostatic tank: water 1 m deep settling under gravity (H/dx = --resolution).",
+                                      setup.resolution, "output/" + setup.name, setup.end_time, "s", 0.5);
+    bool riemann_limiter = false;
     std::string normalisation = "arrangement";
-    double end_time = setup.end_time, settle = 0.5 * setup.end_time, perturbation = 0.25, skin = 0.0, c0_factor = 10.0;
+    double settle = 0.5 * setup.end_time, perturbation = 0.25, skin = 0.0, c0_factor = 10.0;
     int relax_steps = 500;
     command_line.addOptions()                                                                          //
-        ("check", po::bool_switch(&check), "exit 1 unless pressure, velocity, surface and energy meet the bounds") //
-        ("dry-run", po::bool_switch(&dry_run), "print particle counts, memory and estimated steps, then exit") //
-        ("end-time", po::value<double>(&end_time)->default_value(end_time), "physical time to run, s")  //
         ("settle", po::value<double>(&settle)->default_value(settle), "seconds of damping the whole fluid") //
         ("perturbation", po::value<double>(&perturbation)->default_value(perturbation),
          "random displacement of the lattice in dx before relaxing")                               //
@@ -131,8 +124,17 @@ try
     if (!command_line.parse(argc, argv))
         return 0;
     const RunOptions &run = command_line.options();
-    if (!(end_time > settle) || !(settle >= 0.0) || !(skin >= 0.0) || relax_steps < 0)
-        throw InputError("--end-time must exceed --settle >= 0, --skin and --relax-steps must be >= 0");
+    const FluidCaseOptions &fluid = command_line.fluidOptions();
+    const bool check = fluid.check, dry_run = fluid.dry_run;
+    const double end_time = fluid.end_time;
+    if (!(end_time > settle) || !(settle >= 0.0) || !(skin >= 0.0) || !std::isfinite(skin) || relax_steps < 0)
+        throw InputError("--end-time must exceed --settle >= 0, --skin and --relax-steps must be finite and >= 0");
+    if (!(perturbation >= 0.0 && perturbation <= 0.5))
+        throw InputError("--perturbation must lie in [0, 0.5] (of dx; more moves particles past their neighbours), got " +
+                         std::to_string(perturbation));
+    if (!(c0_factor > 0.0 && c0_factor <= 100.0))
+        throw InputError("--c0-factor must lie in (0, 100] (c0 / sqrt(gH); above 100 the acoustic steps are far smaller "
+                         "than weak compressibility needs), got " + std::to_string(c0_factor));
     const std::map<std::string, PressureGradientNormalisation> normalisations = {
         {"none", PressureGradientNormalisation::none},
         {"lattice", PressureGradientNormalisation::lattice},
@@ -163,15 +165,21 @@ try
     // Pressure probes on the bottom grid, a kernel's reach from the side walls; the first is the
     // bottom's centre.
     std::vector<Vecd> bottom_points{0.5 * water_top - 0.5 * depth * up};
-    for (const Vecd &point : bottomGrid(setup.tank_size, dx, water.kernel().cutoffRadius()))
-        bottom_points.push_back(point);
+    const std::vector<Vecd> grid = bottomGrid(setup.tank_size, dx, water.kernel().cutoffRadius());
+    if (grid.empty())
+        throw InputError("--resolution " + std::to_string(run.resolution) + ": the tank is narrower than the two kernel reaches (" +
+                         std::to_string(2.0 * water.kernel().cutoffRadius()) + " m) that keep the bottom's probes from its side "
+                         "walls; take a finer --resolution");
+    bottom_points.insert(bottom_points.end(), grid.begin(), grid.end());
     probe.particles().resize(bottom_points.size());
     std::copy(bottom_points.begin(), bottom_points.end(), probe.particles().positions().begin());
-    const Real steps_estimate = end_time * (c0_factor + 1.0) * u_ref / (0.6 * 1.3 * dx);
+    const FluidRunEstimate estimate(water.particles().size() + walls.particles().size(), end_time, c0_factor * u_ref, u_ref,
+                                    water.kernel().smoothingLength());
     std::cout << setup.name << ": dx = " << dx << " m, " << water.particles().size() << " water and "
               << walls.particles().size() << " wall particles, c0 = " << c0_factor * u_ref << " m/s, about "
-              << std::llround(steps_estimate) << " acoustic steps for " << end_time << " s, about "
-              << (water.particles().size() + walls.particles().size()) * 600 / 1e6 << " MB\n";
+              << std::llround(estimate.acoustic_steps) << " acoustic steps for " << end_time << " s, about "
+              << estimate.bytes / 1e6 << " MB, about " << std::llround(estimate.seconds() / 60.0) << " min on 2 cores\n";
+    estimate.requireMemory();
     if (dry_run)
         return 0;
     requireWeakCompressibility(water.material<WeaklyCompressibleFluid>(), u_ref); // before relaxing
@@ -227,9 +235,11 @@ try
     std::vector<Real> p_now(probes, 0.0), p_sums(probes, 0.0);
     Real energy_after_settling = 0.0, largest_energy_growth = 0.0, rms = 0.0;
     int watched = 0;
-    for (Real t = 0.5; t <= end_time + 1e-9; t += 0.5)
+    for (const double t : sampleTimes(fluid))
     {
-        stepper.advanceTo(std::min<Real>(t, end_time));
+        if (t == 0.0)
+            continue;
+        stepper.advanceTo(t);
         pressure_probe.exec();
         height_probe.exec();
         const FluidEnergyParts e = energy.exec();
@@ -323,4 +333,4 @@ catch (...)
 {
     return exitStatusOfCurrentException("error");
 }
-} // namespace hydrostatic_tank
+} // namespace bodyfit

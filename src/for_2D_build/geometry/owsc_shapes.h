@@ -1,10 +1,14 @@
-// The shapes of the OWSC tank's bodies in 2-D: polygons in the x-y plane (the 3-D case has its
+// The shapes of the OWSC tank's bodies in 2-D: polygons in the x-y plane (the 3-D library has its
 // own owsc_shapes.h, from the generator's STL files).
 #pragma once
 
 #include "owsc_geometry.h"
+#include "polygon_shape.h"
 
-namespace owsc
+#include <memory>
+#include <vector>
+
+namespace bodyfit::owsc
 {
 struct OwscShapes
 {
@@ -64,4 +68,4 @@ struct OwscShapes
         return PolygonShape::rectangle("Piston", Vecd(g.piston_x - g.wall, 0.0), Vecd(g.piston_x, g.height));
     }
 };
-} // namespace owsc
+} // namespace bodyfit::owsc

@@ -1,80 +1,31 @@
-// One run of the OWSC case on bodies already generated: 1 s of settling (the whole water damped,
-// the flap held), then the piston makes regular waves while the flap, a Simbody pin, turns under
-// the fluid's pressure and viscous load. Coupling per acoustic step, before the fluid's step:
-// piston to its prescribed position; the fluid's load on the flap (torque about the hinge) to
-// Simbody, which integrates over the same step; the flap's particles to the body's new state.
-// Recorded every `sample`: the paper's three wave probes and one 1 m from the piston (WP00: the
-// wave the maker makes, past its evanescent near field), the flap's angle and angular velocity, the four
-// face sensors (moving with the flap), and the force and torque on it.
-#pragma once
-
+#include "owsc_run.h"
+#include "body_part.h"
+#include "box_shape.h"
 #include "damping_zone.h"
 #include "fluid_probe.h"
-#include "fluid_time_stepper.h"
 #include "free_surface_elevation.h"
 #include "hinged_body_coupling.h"
-#include "owsc_bodies.h"
+#include "particle_picture.h"
 #include "piston_wave_maker.h"
 #include "prescribed_motion.h"
-#include "particle_picture.h"
-#include "restart_file.h"
 #include "snapshot_series.h"
 #include "time_series_csv.h"
+#include "wave_limits.h"
 
 #include <algorithm>
-#include <cstdlib>
-#include <fstream>
+#include <cmath>
 #include <iostream>
-#include <sstream>
 #include <memory>
+#include <sstream>
 
-namespace owsc
+namespace bodyfit::owsc
 {
-/** The flap's mass properties: Wei et al. give 33.04 kg and 1.84 kg m^2 without saying about which
- *  axis; the default takes it about the centre of mass, put at the flap's centroid. */
-struct FlapModel
+const std::vector<Real> &OwscRecord::operator[](const std::string &name) const
 {
-    Real mass = 33.04;
-    Real inertia = 1.84;
-    bool inertia_about_hinge = false;
-    Vecd centre_of_mass = OwscGeometry::flapCentroid();
-    Real damping = 0.0; // N m s, a power take-off on the hinge
-};
+    return values[std::find(columns.begin(), columns.end(), name) - columns.begin()];
+}
 
-struct RunSettings
-{
-    Real settle = 1.0, end_time = 13.0, sample = 0.02; // s
-    Real wave_height = 0.2, period = 2.0;
-    bool ramp = false;
-    Real stroke_gain = 1.0;          // the piston's stroke is Biesel's times this
-    Real smoothing_ratio = OwscBodies::default_smoothing_ratio; // h / dx of every body
-    bool calibrated_stroke = false;  // stroke_gain from the empty tank (owsc_wave_calibration.h)
-    Real beach_rate = 5.0, settle_rate = 10.0; // 1/s, damping of the beach and of the settling water
-    Real snapshot_interval = 0.0;              // s between VTP snapshots (0: none)
-    Real restart_interval = 0.0;               // s between restart files (0: none)
-    bool resume = false;                       // continue from the restart file
-    Real picture_time = 10.0;                  // s: the picture of the water coloured by speed
-    FlapModel flap;
-};
-
-/** WP00, the probe of the wave the piston makes: about 1.5 depths from it. */
-constexpr Real maker_probe_x = 1.0;
-
-/** The time series of one run, column by column as in the CSV. */
-struct OwscRecord
-{
-    static inline const std::vector<std::string> columns = {"time", "WP00", "WP04", "WP05", "WP12", "angle", "angular_velocity",
-                                                            "PS01", "PS03", "PS05", "PS13", "force_x", "force_y", "torque"};
-    std::vector<std::vector<Real>> values = std::vector<std::vector<Real>>(columns.size());
-    const std::vector<Real> &operator[](const std::string &name) const
-    {
-        return values[std::find(columns.begin(), columns.end(), name) - columns.begin()];
-    }
-    FluidStepStatistics statistics;
-    Real simbody_seconds = 0.0;
-};
-
-inline HingedBodyProperties hingedFlap(const FlapModel &model)
+HingedBodyProperties hingedFlap(const FlapModel &model)
 {
     HingedBodyProperties p;
     p.mass = model.mass, p.centre_of_mass = model.centre_of_mass, p.hinge = OwscGeometry::hinge();
@@ -87,27 +38,15 @@ inline HingedBodyProperties hingedFlap(const FlapModel &model)
     return p;
 }
 
-/** The rows of an earlier run's CSV up to `time` (a resumed run's record starts with them). */
-inline void readRecord(const std::string &csv_path, Real time, OwscRecord &record)
+Real wp04From(const RunSettings &s)
 {
-    std::ifstream in(csv_path);
-    std::string line;
-    std::getline(in, line); // the header
-    while (std::getline(in, line))
-    {
-        std::vector<Real> row;
-        std::stringstream cells(line);
-        for (std::string cell; std::getline(cells, cell, ',');)
-            row.push_back(std::strtod(cell.c_str(), nullptr));
-        if (row.size() != OwscRecord::columns.size() || row[0] > time)
-            break;
-        for (std::size_t c = 0; c < row.size(); ++c)
-            record.values[c].push_back(row[c]);
-    }
+    return s.settle + 3.99 / groupVelocity(2.0 * M_PI / s.period, OwscGeometry::depth, OwscGeometry::g) + s.period;
 }
 
+namespace
+{
 /** The water around the flap coloured by speed, the solids in grey (in 3-D, the centre plane). */
-inline void writeSpeedPicture(OwscBodies &bodies, Real time, const std::string &path)
+void writeSpeedPicture(OwscBodies &bodies, Real time, const std::string &path)
 {
     const OwscGeometry &g = bodies.geometry;
     std::ostringstream title;
@@ -118,10 +57,9 @@ inline void writeSpeedPicture(OwscBodies &bodies, Real time, const std::string &
         picture.addPlain(*solid);
     picture.write(path);
 }
+} // namespace
 
-inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const std::string &csv_path,
-                           const std::string &snapshot_folder, const std::string &restart_path,
-                           const std::string &picture_path = "")
+OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const RunFiles &files)
 {
     const OwscGeometry &g = bodies.geometry;
     FluidBody &water = bodies.water;
@@ -184,41 +122,32 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
 
     std::unique_ptr<SnapshotSeries> snapshots;
     if (settings.snapshot_interval > 0.0)
-        snapshots = std::make_unique<SnapshotSeries>(bodies.particleBodies(), snapshot_folder, settings.snapshot_interval);
+        snapshots = std::make_unique<SnapshotSeries>(bodies.particleBodies(), files.snapshots, settings.snapshot_interval);
+    RunRestart restart(files.restart, bodies.system, stepper, files.identity);
+    if (hinge)
+        restart.addHingedBody(*hinge, "flap_");
     OwscRecord record;
     long first_sample = 0;
     if (settings.resume)
     {
-        // Everything a run carries between steps: the particles (with the piston's and the
-        // flap's positions), the stepper's time and counts, the flap's Simbody state.
-        const RestartState state = readRestartFile(restart_path, bodies.system);
-        FluidStepStatistics counts;
-        counts.advection_steps = state.counter("advection_steps"), counts.acoustic_steps = state.counter("acoustic_steps");
-        counts.list_builds = state.counter("list_builds");
-        counts.particle_acoustic_steps = state.value("particle_acoustic_steps"), counts.seconds = state.value("seconds");
-        stepper.resume(state.time, counts);
-        if (hinge)
-            hinge->restore(state, "flap_");
-        readRecord(csv_path, state.time, record);
-        first_sample = std::lround(state.time / settings.sample) + 1;
+        record.values = restart.resume(OwscRecord::columns).values;
+        if (!(stepper.time() < settings.end_time))
+            throw InputError("restart file '" + files.restart + "' is at t = " + std::to_string(stepper.time()) +
+                             " s, not before --end-time " + std::to_string(settings.end_time) + " s: nothing to continue");
+        first_sample = std::lround(stepper.time() / settings.sample) + 1;
         if (snapshots)
-            snapshots->resumeAt(state.time);
-        std::cout << "  resumed from " << restart_path << " at t = " << state.time << " s\n";
+            snapshots->resumeAt(stepper.time());
+        std::cout << "  resumed from " << files.restart << " at t = " << stepper.time() << " s\n";
     }
-    const auto writeRestart = [&](Real time) {
-        RestartState state;
-        state.time = time;
-        const FluidStepStatistics &counts = stepper.statistics();
-        state.counters = {{"advection_steps", std::int64_t(counts.advection_steps)},
-                          {"acoustic_steps", std::int64_t(counts.acoustic_steps)},
-                          {"list_builds", std::int64_t(counts.list_builds)}};
-        state.values = {{"particle_acoustic_steps", counts.particle_acoustic_steps}, {"seconds", counts.seconds}};
-        if (hinge)
-            hinge->save(state, "flap_");
-        writeRestartFile(restart_path, bodies.system, state);
-    };
-    TimeSeriesCsv csv = settings.resume ? TimeSeriesCsv(csv_path, OwscRecord::columns, stepper.time())
-                                        : TimeSeriesCsv(csv_path, OwscRecord::columns);
+    // The CSV is written from the record: after a resume, the restart's own rows first.
+    TimeSeriesCsv csv(files.csv, OwscRecord::columns);
+    for (std::size_t k = 0; k < record.values.front().size(); ++k)
+    {
+        std::vector<Real> row;
+        for (const std::vector<Real> &column : record.values)
+            row.push_back(column[k]);
+        csv.writeRow(row);
+    }
     const long samples = std::lround(std::floor(settings.end_time / settings.sample + 1e-9));
     const long restart_every = settings.restart_interval > 0.0 ? std::max(1L, std::lround(settings.restart_interval / settings.sample)) : 0;
     for (long k = first_sample; k <= samples; ++k)
@@ -243,15 +172,15 @@ inline OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, cons
         if (snapshots)
             snapshots->writeIfDue(stepper.time());
         const Real picture_at = std::min<Real>(settings.picture_time, settings.end_time);
-        if (!picture_path.empty() && stepper.time() >= picture_at - 1e-9 && stepper.time() < picture_at + settings.sample - 1e-9)
-            writeSpeedPicture(bodies, stepper.time(), picture_path);
+        if (!files.picture.empty() && stepper.time() >= picture_at - 1e-9 && stepper.time() < picture_at + settings.sample - 1e-9)
+            writeSpeedPicture(bodies, stepper.time(), files.picture);
         for (std::size_t c = 0; c < row.size(); ++c)
             record.values[c].push_back(row[c]);
         if (restart_every > 0 && (k % restart_every == 0 || k == samples))
-            writeRestart(stepper.time());
+            restart.save({OwscRecord::columns, record.values});
     }
     record.statistics = stepper.statistics();
     record.simbody_seconds = hinge ? hinge->simbodySeconds() : 0.0;
     return record;
 }
-} // namespace owsc
+} // namespace bodyfit::owsc

@@ -1,14 +1,22 @@
 // The shapes of the OWSC tank's bodies in 3-D, from the project's generator's STL files
 // (assets/owsc_tank_space.stl: the space above the bed inside the tank's walls; owsc_flap.stl;
 // owsc_base.stl; made by assets/generators/make_owsc_stl) combined with boxes: the walls are the
-// layer 4 dx thick around the tank's space (ShellShape), open at the top, the water is the tank's space below the still-water level and in front of
-// the piston, less the flap and the block its hinge stands on.
+// layer 4 dx thick around the tank's space (ShellShape), open at the top; the water is the tank's
+// space below the still-water level and in front of the piston, less the flap and the block its
+// hinge stands on.
 #pragma once
 
+#include "asset_path.h"
+#include "box_shape.h"
+#include "composite_shape.h"
 #include "owsc_geometry.h"
 #include "shell_shape.h"
+#include "triangle_mesh_shape.h"
 
-namespace owsc
+#include <memory>
+#include <string>
+
+namespace bodyfit::owsc
 {
 struct OwscShapes
 {
@@ -59,4 +67,4 @@ struct OwscShapes
         return std::make_shared<BoxShape>("Piston", Vecd(g.piston_x - g.wall, 0.0, 0.0), Vecd(g.piston_x, g.height, g.tank_width));
     }
 };
-} // namespace owsc
+} // namespace bodyfit::owsc
