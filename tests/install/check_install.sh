@@ -67,6 +67,27 @@ cmake --build "$work/two_d_case/build" >"$work/build_2d.log" 2>&1 || { cat "$wor
 result=$(cd "$work" && "$work/two_d_case/build/two_d_case") || fail "the 2-D program exited non-zero: $result"
 [ "$result" = "particles 336 outside 0" ] || fail "the 2-D program printed '$result', not 'particles 336 outside 0'"
 
+# The fluid tutorial's case (docs/fluid_case.md): the dam break with a porous screen of its own,
+# built against the installation. The screen holds water back: less of it is past the screen at
+# 1.5 s than without it, and without it the front has reached the far wall (5.366 H) by then.
+cp -r "$source_dir/examples/my_dam_break" "$work/my_dam_break"
+cmake -S "$work/my_dam_break" -B "$work/my_dam_break/build" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure_dam_break.log" 2>&1 || { cat "$work/configure_dam_break.log"; fail "configuring my_dam_break failed"; }
+cmake --build "$work/my_dam_break/build" --parallel "$(nproc)" >"$work/build_dam_break.log" 2>&1 || { cat "$work/build_dam_break.log"; fail "building my_dam_break failed"; }
+for drag in 20 0; do
+    "$work/my_dam_break/build/my_dam_break" --resolution 20 --end-time 1.5 --screen-drag $drag --output "$work/dam_break_$drag" \
+        >"$work/dam_break_$drag.log" 2>&1 || { cat "$work/dam_break_$drag.log"; fail "my_dam_break --screen-drag $drag exited non-zero"; }
+done
+last() { tail -1 "$work/dam_break_$1/my_dam_break.csv"; }
+awk -F, -v a="$(last 20)" -v b="$(last 0)" 'BEGIN { split(a, s, ","); split(b, n, ",");
+    exit !(s[1] == 1.5 && n[1] == 1.5 && s[3] < n[3] && n[2] > 5.0 * 0.6) }' ||
+    fail "my_dam_break: with the screen '$(last 20)', without '$(last 0)' (time, front, share past the screen)"
+set +e
+"$work/my_dam_break/build/my_dam_break" --screen-drag -1 --output "$work/dam_break_bad" >"$work/dam_break_bad.log" 2>&1
+status=$?
+set -e
+[ "$status" -eq 2 ] && grep -q "screen-drag must lie in" "$work/dam_break_bad.log" || fail "my_dam_break --screen-drag -1 gave status $status"
+
 # The installed command and Python module, from the prefix alone.
 module=$(find "$prefix/lib" -path "*dist-packages/bodyfit*.so" | head -1)
 if [ -n "$module" ]; then

@@ -1,4 +1,5 @@
 #include "time_series_csv.h"
+#include "written_files.h"
 #include "atomic_file.h"
 #include "bodyfit_error.h"
 
@@ -98,6 +99,7 @@ void TimeSeriesCsv::open(bool append)
     stream_.open(path_, append ? std::ios::app : std::ios::trunc);
     if (!stream_)
         throw InputError("cannot open time series '" + path_ + "' for writing");
+    recordFileWritten(path_); // whole rows only, each flushed as it is written
     if (!append)
     {
         stream_ << joinHeader(columns_) << "\n";
