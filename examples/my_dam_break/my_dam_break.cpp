@@ -83,6 +83,8 @@ try
     {
         while (time < t * (1.0 - 1e-12)) // one advection step
         {
+            if (stopRequested()) // SIGINT or SIGTERM: end here, the files whole
+                throwIfStopRequested("at t = " + std::to_string(time) + " s");
             health_check.setStep(advection_steps, time);
             health_check.exec();
             water_inner.update();

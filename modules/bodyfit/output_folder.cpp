@@ -2,12 +2,11 @@
 
 #include "atomic_file.h"
 #include "bodyfit_error.h"
+#include "output_folder_lock.h"
 
 #include <cerrno>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
-#include <sys/file.h>
 #include <system_error>
 #include <unistd.h>
 
@@ -36,19 +35,7 @@ OutputFolder::OutputFolder(const std::string &path) : path_(path)
         throw bodyfit::InputError("output folder '" + path + "' is a file, not a folder");
     bodyfit::createDirectories(path);
     created_ = !existed;
-    descriptor_ = ::open(path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (descriptor_ < 0)
-        throw bodyfit::InputError("cannot open output folder '" + path + "': " + std::strerror(errno));
-    if (::flock(descriptor_, LOCK_EX | LOCK_NB) != 0)
-    {
-        const int reason = errno;
-        ::close(descriptor_);
-        descriptor_ = -1;
-        if (reason == EWOULDBLOCK)
-            throw bodyfit::InputError("output folder '" + path +
-                                      "' is in use by another bodyfit run: wait for it or choose another --out");
-        throw bodyfit::InputError("cannot lock output folder '" + path + "': " + std::strerror(reason));
-    }
+    lock_ = std::make_unique<bodyfit::OutputFolderLock>(path);
     // Staging folders of runs killed before they published: nobody holds them now.
     for (const auto &entry : std::filesystem::directory_iterator(path, error))
         if (entry.path().filename().string().rfind(staging_prefix, 0) == 0)
@@ -64,8 +51,7 @@ OutputFolder::~OutputFolder()
         std::filesystem::remove_all(staging_, error);
     if (created_ && !published_)
         std::filesystem::remove(path_, error); // only if empty: a failed run leaves no folder it made
-    if (descriptor_ >= 0)
-        ::close(descriptor_); // releases the lock
+    lock_.reset(); // after the folder's last change
 }
 
 std::string OutputFolder::stagingPath(const std::string &file_name)

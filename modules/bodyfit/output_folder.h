@@ -1,6 +1,6 @@
-// One run, one consistent set of files in `bodyfit generate`'s --out folder. The run holds an
-// exclusive lock on the folder (flock on the folder itself: no lock file, released by the system
-// when the process ends however it ends), so a second run on a busy folder is refused. Files are
+// One run, one consistent set of files in `bodyfit generate`'s --out folder. The run holds the
+// folder's lock (OutputFolderLock, as the case programs do), so a second run on a busy folder is
+// refused. Files are
 // written into a staging folder inside it and moved into place only when all are whole: first
 // the previous run's summary.json goes, then every file of the previous set that this run does
 // not write, then the new files, summary.json last. So the folder holds either a whole earlier
@@ -9,6 +9,9 @@
 // next run on the folder.
 #pragma once
 
+#include "output_folder_lock.h"
+
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,7 +40,7 @@ class OutputFolder
   private:
     std::string path_;
     std::string staging_;
-    int descriptor_ = -1;
+    std::unique_ptr<bodyfit::OutputFolderLock> lock_;
     bool created_ = false;   // by this run: removed again, if empty, unless published
     bool published_ = false;
 };

@@ -21,6 +21,7 @@
 #include "gravity_acceleration.h"
 #include "pressure_relaxation.h"
 #include "rigid_solid.h"
+#include "stop_request.h"
 #include "surge_front.h"
 #include "time_series_csv.h"
 #include "transport_velocity_correction.h"

@@ -5,3 +5,4 @@ add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../unit_tests_2d ${CMAKE_CURRENT_BI
 add_subdirectory(test_2d_hydrostatic_tank)
 add_subdirectory(test_2d_dambreak)
 add_subdirectory(test_2d_owsc)
+add_subdirectory(test_2d_two_phase_dambreak)

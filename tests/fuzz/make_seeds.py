@@ -1,14 +1,24 @@
 #!/usr/bin/env python3
 """Seed corpora for the fuzz targets, made from the project's own assets: the first triangles of
 some assets/*.stl as binary STL, ASCII STL, OBJ and VTP; reload files (versions 1 and 2) of the
-sphere's vertices scaled into fuzz_reload.cpp's box; and command lines from the bodyfit command's
---help. Usage: make_seeds.py ASSETS_DIR CORPUS_DIR (one folder per target is made in CORPUS_DIR)."""
+sphere's vertices scaled into fuzz_reload.cpp's box; restart files of fuzz_restart.cpp's system;
+and command lines from the bodyfit command's --help and of a fluid case. Usage: make_seeds.py ASSETS_DIR CORPUS_DIR (one folder per target is made in CORPUS_DIR)."""
 import os
 import struct
 import sys
 
 TRIANGLES = 24  # small seeds keep libFuzzer's inputs short and its iterations fast
 ASSETS = ["sphere_R40.stl", "heart.stl", "owsc_base.stl", "owsc_tank_space.stl", "stent_cypher.stl"]
+
+
+# Command lines of a fluid case (fuzz_case_command_line.cpp: the OWSC's options).
+CASE_COMMAND_LINES = [
+    ["--resolution", "3", "--end-time", "2", "--sample", "0.05", "--dry-run"],
+    ["--stroke", "1.2", "--period", "2.5", "--wave-height", "0.1", "--initial", "lattice"],
+    ["--pto-damping", "20", "--inertia-about", "hinge", "--smoothing-ratio", "1.6", "--c0-factor", "12"],
+    ["--settle", "0.5", "--picture-time", "3", "--snapshot-interval", "0.5", "--restart-interval", "1", "--seed", "7"],
+    ["--resume", "--relax-steps", "10", "--no-flap", "--allow-thin-flap", "-r", "2"],
+]
 
 
 def read_triangles(path, count):
@@ -103,6 +113,24 @@ COMMAND_LINES = [
 ]
 
 
+def restart_file(bodies):
+    """A restart file (restart_file.h, version 2) of fuzz_restart.cpp's system, less its hash (the
+    leading zero byte asks the target to append it): bodies are (name, role, particles) with no
+    variables."""
+    def text(s):
+        return struct.pack("<I", len(s)) + s.encode()
+    out = bytearray(b"\0" + b"BODYFIT-RESTART\0" + struct.pack("<II", 2, 3))
+    out += struct.pack("<7d", 0.25, -1.0, -1.0, -1.0, 1.0, 1.0, 1.0) + struct.pack("<d", 0.5)
+    out += struct.pack("<I", 1) + text("advection_steps") + struct.pack("<q", 12)
+    out += struct.pack("<I", 1) + text("seconds") + struct.pack("<d", 3.5)
+    out += struct.pack("<I", 1) + text("case") + text("fuzz")
+    out += struct.pack("<I", 1) + text("time") + struct.pack("<Q", 2) + struct.pack("<2d", 0.0, 0.5)
+    out += struct.pack("<I", len(bodies))
+    for name, role, particles in bodies:
+        out += text(name) + struct.pack("<iQ", role, particles) + struct.pack("<4I", 0, 0, 0, 0)
+    return bytes(out)
+
+
 def main():
     assets, corpus = sys.argv[1], sys.argv[2]
     for asset in ASSETS:
@@ -122,6 +150,10 @@ def main():
     write(os.path.join(corpus, "reload"), "empty_v2.reload", reload_file([], identity))
     for k, words in enumerate(COMMAND_LINES):
         write(os.path.join(corpus, "command_line"), "line%d" % k, "\0".join(words))
+    write(os.path.join(corpus, "restart"), "two_bodies.restart", restart_file([("Water", 1, 0), ("Wall", 2, 0)]))
+    write(os.path.join(corpus, "restart"), "no_bodies.restart", restart_file([]))
+    for k, words in enumerate(CASE_COMMAND_LINES):
+        write(os.path.join(corpus, "case_command_line"), "line%d" % k, "\0".join(words))
 
 
 if __name__ == "__main__":

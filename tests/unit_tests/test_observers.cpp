@@ -116,27 +116,17 @@ TEST(TimeSeriesCsv, WritesAHeaderAndRowsThatReadBackExactly)
     EXPECT_NE(inputErrorText([&] { TimeSeriesCsv(path, {"time", "time"}); }).find("twice"), std::string::npos);
 }
 
-TEST(TimeSeriesCsv, ResumingKeepsTheRowsUpToTheRestartTimeAndDropsATornRow)
+TEST(TimeSeriesCsv, AFailedWriteSaysWhyAndHowManyRowsAreWhole)
 {
-    const std::string path = observerTestFolder("csv_resume") + "/series.csv";
-    {
-        TimeSeriesCsv csv(path, {"time", "value"});
-        for (int k = 0; k < 5; ++k)
-            csv.writeRow({0.1 * k, Real(k)});
-    }
-    std::ofstream(path, std::ios::app) << "0.5,9"; // a crash in the middle of a row
-    {
-        TimeSeriesCsv csv(path, {"time", "value"}, 0.2);
-        EXPECT_EQ(csv.rowsWritten(), 3u);
-        csv.writeRow({0.3, 30.0});
-    }
-    std::vector<std::string> columns;
-    const auto rows = readTimeSeriesCsv(path, columns);
-    ASSERT_EQ(rows.size(), 4u);
-    EXPECT_EQ(rows[2][1], 2.0);
-    EXPECT_EQ(rows[3][1], 30.0);
-    EXPECT_NE(inputErrorText([&] { TimeSeriesCsv(path, {"time", "other"}, 0.2); }).find("another run"),
-              std::string::npos);
+    // /dev/full takes the open and refuses every write with ENOSPC, as a full disk does.
+    if (!std::filesystem::exists("/dev/full"))
+        GTEST_SKIP() << "no /dev/full";
+    const std::string message = inputErrorText([&] {
+        TimeSeriesCsv csv("/dev/full", {"time", "value"});
+        csv.writeRow({0.0, 1.0});
+    });
+    EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
+    EXPECT_NE(message.find("keeps its 0 whole rows"), std::string::npos) << message;
 }
 
 TEST(SnapshotSeries, WritesTheChosenVariablesAtTheIntervalAndACollection)

@@ -121,3 +121,24 @@ TEST(ReloadIdentity, AVersionOneFileIsReadAsBefore)
     Block renamed("plate", 0.1);
     EXPECT_EQ(reloadError(renamed.body, path), "");
 }
+
+TEST(ReloadIdentity, RefusesVolumesNoParticleHasAndAFileWithoutParticles)
+{
+    // A particle's volume is within a factor of 100 of dx^3 (relaxation keeps the lattice's).
+    const std::string path = dataPath("volumes.reload");
+    for (const Real bad : {0.0, -1e-3, 1e300, 1e-9})
+    {
+        Block written("block", 0.1);
+        written.body.particles().volumes()[5] = bad;
+        writeReloadFile(path, written.body.particles(), reloadIdentityOf(written.body));
+        Block read("block", 0.1);
+        const std::string message = reloadError(read.body, path);
+        EXPECT_NE(message.find("particle 5 has the volume"), std::string::npos) << bad << ": " << message;
+        EXPECT_EQ(read.body.particles().size(), 64u); // left as it was
+    }
+    Block empty("block", 0.1);
+    empty.body.particles().resize(0);
+    writeReloadFile(path, empty.body.particles(), reloadIdentityOf(empty.body));
+    Block read("block", 0.1);
+    EXPECT_NE(reloadError(read.body, path).find("holds no particles"), std::string::npos);
+}

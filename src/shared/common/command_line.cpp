@@ -1,6 +1,9 @@
 #include "command_line.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <iostream>
 
 namespace bodyfit
@@ -20,8 +23,8 @@ CommandLine::CommandLine(const std::string &program_description, const RunOption
          "stop once the mean interior consistency residual |sum V grad W| dx is below this (0: off)") //
         ("threads,t", po::value<int>(&run_.threads)->default_value(defaults.threads),             //
          "worker threads (0: all cores)")                                                         //
-        ("seed", po::value<std::uint64_t>(&run_.seed)->default_value(defaults.seed),              //
-         "seed of the random initial perturbation")                                               //
+        ("seed", po::value<std::string>(&seed_text_)->default_value(std::to_string(defaults.seed)), //
+         "seed of the random initial perturbation (a whole number >= 0)")                        //
         ("output,o", po::value<std::string>(&run_.output)->default_value(defaults.output),        //
          "output folder")                                                                         //
         ("print-every", po::value<int>(&run_.print_every)->default_value(defaults.print_every),  //
@@ -32,13 +35,25 @@ bool CommandLine::parse(int argc, char *argv[])
 {
     try
     {
-        po::store(po::parse_command_line(argc, argv, options_), values_);
+        // No positional options: a stray word is an error, not silently ignored.
+        po::store(po::command_line_parser(argc, argv).options(options_).positional({}).run(), values_);
         if (values_.count("help"))
         {
             std::cout << options_ << "\n";
             return false;
         }
         po::notify(values_);
+    }
+    catch (const po::error_with_option_name &e)
+    {
+        // Boost 1.74 fills its message's %value% and the like in a loop that never ends when the
+        // value itself holds such a placeholder: such a value is named without it.
+        bool placeholder = false;
+        for (int k = 1; k < argc; ++k)
+            placeholder = placeholder || std::string(argv[k]).find('%') != std::string::npos;
+        if (placeholder)
+            throw InputError("option '" + e.get_option_name() + "' was given a value it cannot take (see --help)");
+        throw InputError(std::string(e.what()) + " (see --help)");
     }
     catch (const po::error &e)
     {
@@ -56,6 +71,12 @@ bool CommandLine::parse(int argc, char *argv[])
         throw InputError("--print-every must be at least 1");
     if (run_.output.empty())
         throw InputError("--output must name a folder");
+    errno = 0;
+    char *end = nullptr;
+    const unsigned long long seed = std::strtoull(seed_text_.c_str(), &end, 10);
+    if (seed_text_.empty() || seed_text_.find_first_not_of("0123456789") != std::string::npos || *end != '\0' || errno == ERANGE)
+        throw InputError("--seed must be a whole number >= 0 (below 2^64), got '" + seed_text_ + "'");
+    run_.seed = seed;
     return true;
 }
 
@@ -68,7 +89,22 @@ int exitStatusOfCurrentException(const std::string &other_prefix)
     catch (const InputError &error)
     {
         std::cerr << "error: " << error.what() << "\n";
-        return 2;
+        return exit_status::bad_input;
+    }
+    catch (const NumericalBreakdown &breakdown)
+    {
+        std::cerr << "breakdown: " << breakdown.what() << "\n";
+        return exit_status::breakdown;
+    }
+    catch (const RunInterrupted &interrupted)
+    {
+        std::cerr << "interrupted: " << interrupted.what() << "\n";
+        return 128 + interrupted.signalNumber();
+    }
+    catch (const std::bad_alloc &)
+    {
+        std::cerr << "error: out of memory: the run needs more than this machine has; take a coarser resolution\n";
+        return exit_status::bad_input;
     }
     catch (const std::exception &error)
     {
@@ -78,6 +114,6 @@ int exitStatusOfCurrentException(const std::string &other_prefix)
     {
         std::cerr << other_prefix << ": unknown exception\n";
     }
-    return 3;
+    return exit_status::internal_error;
 }
 } // namespace bodyfit

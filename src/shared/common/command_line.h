@@ -39,8 +39,17 @@ class CommandLine
     boost::program_options::options_description options_;
     boost::program_options::variables_map values_;
     RunOptions run_;
+    std::string seed_text_;
 };
-/** For a case's catch (...): prints "error: <what>" and returns 2 for an InputError (bad input),
- *  "<other_prefix>: <what>" and 3 for any other exception. */
+
+/** The exit statuses of the programs: one meaning each (a signal's is 128 plus its number). */
+namespace exit_status
+{
+constexpr int success = 0, check_failed = 1, bad_input = 2, internal_error = 3, breakdown = 5;
+}
+/** For a case's catch (...): prints the message and returns the exit status: "error: <what>" and
+ *  2 for an InputError (bad input) or a failed allocation, "breakdown: <what>" and 5 for a
+ *  NumericalBreakdown, "interrupted: <what>" and 128 + the signal for a RunInterrupted, and
+ *  "<other_prefix>: <what>" and 3 (a bug) for any other exception. */
 int exitStatusOfCurrentException(const std::string &other_prefix = "internal error");
 } // namespace bodyfit

@@ -1,4 +1,5 @@
 #include "fluid_case_options.h"
+#include "stop_request.h"
 
 #include <cmath>
 #include <sstream>
@@ -31,11 +32,22 @@ FluidCaseCommandLine::FluidCaseCommandLine(const std::string &program_descriptio
         ("sample", po::value<double>(&fluid_.sample)->default_value(fluid_.sample), ("output interval, in " + time_unit).c_str());
 }
 
-bool FluidCaseCommandLine::parse(int argc, char *argv[])
+bool FluidCaseCommandLine::check(int argc, char *argv[])
 {
     if (!CommandLine::parse(argc, argv))
         return false;
     requireValidFluidCaseOptions(fluid_);
+    checkCaseOptions();
+    return true;
+}
+
+bool FluidCaseCommandLine::parse(int argc, char *argv[])
+{
+    if (!check(argc, argv))
+        return false;
+    if (!fluid_.dry_run)
+        lock_ = std::make_unique<OutputFolderLock>(options().output);
+    stopOnSignal();
     return true;
 }
 

@@ -4,7 +4,9 @@
 #pragma once
 
 #include "command_line.h"
+#include "output_folder_lock.h"
 
+#include <memory>
 #include <vector>
 
 namespace bodyfit
@@ -25,12 +27,22 @@ class FluidCaseCommandLine : public CommandLine
      *  unit of --end-time and --sample in the help ("s", "t sqrt(g/H)"). */
     FluidCaseCommandLine(const std::string &program_description, int resolution, const std::string &output,
                          double end_time, const std::string &time_unit, double sample = FluidCaseOptions{}.sample);
-    /** As CommandLine::parse, then requireValidFluidCaseOptions. */
+    /** check(), then (but for a dry run) locks the output folder for the life of this object, and
+     *  has SIGINT and SIGTERM stop the run between steps (stopOnSignal). */
     bool parse(int argc, char *argv[]);
+    /** As CommandLine::parse, then requireValidFluidCaseOptions and the case's own checks
+     *  (checkCaseOptions), touching no file; false when --help was printed. */
+    bool check(int argc, char *argv[]);
     const FluidCaseOptions &fluidOptions() const { return fluid_; }
+    virtual ~FluidCaseCommandLine() = default;
+
+  protected:
+    /** A case's checks of its own options, after the shared ones: InputError naming the option. */
+    virtual void checkCaseOptions() {}
 
   private:
     FluidCaseOptions fluid_;
+    std::unique_ptr<OutputFolderLock> lock_;
 };
 
 /** Throws InputError unless --end-time is positive and finite and --sample lies in (0,

@@ -1,4 +1,5 @@
 #include "fluid_time_stepper.h"
+#include "stop_request.h"
 #include "fluid_input_checks.h"
 #include "lattice_gradient_consistency.h"
 
@@ -57,6 +58,8 @@ void FluidTimeStepper::advanceTo(Real end_time)
     const Real skin = fluid_.cellLinkedList().skin();
     while (time_ < end_time * (1.0 - 1e-12))
     {
+        if (stopRequested())
+            throwIfStopRequested("at t = " + std::to_string(time_) + " s, between two steps");
         health_check_.setStep(statistics_.advection_steps, time_);
         health_check_.exec();
         if (skin <= 0.0 || fluid_.neighboursNeedRebuild())

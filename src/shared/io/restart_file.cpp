@@ -232,6 +232,8 @@ std::string roleName(BodyRole role)
 }
 } // namespace
 
+std::uint64_t restartFileHash(const char *data, std::size_t size) { return fnv1a(data, size); }
+
 std::int64_t RestartState::counter(const std::string &name) const
 {
     for (const auto &[key, value] : counters)

@@ -46,6 +46,9 @@ struct RestartState
  *  Strings are a uint32 length and the bytes. Written through AtomicFileWriter. */
 void writeRestartFile(const std::string &path, const SPHSystem &system, const RestartState &state);
 
+/** The hash a restart file ends with, of the bytes before it (FNV-1a, 64 bits). */
+std::uint64_t restartFileHash(const char *data, std::size_t size);
+
 /** Restores every body's particles and returns the state. Refuses (InputError, bodies left
  *  unchanged) a file that is not a restart file, is truncated or changed after it was written (its
  *  hash), or belongs to another system: other

@@ -3,7 +3,10 @@
 #include "atomic_file.h"
 #include "bodyfit_error.h"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
+#include <filesystem>
 #include <cstdlib>
 #include <set>
 #include <sstream>
@@ -52,59 +55,35 @@ TimeSeriesCsv::TimeSeriesCsv(const std::string &path, const std::vector<std::str
     : path_(path), columns_(columns)
 {
     checkColumns(path, columns);
-    open(false);
+    open();
 }
 
-TimeSeriesCsv::TimeSeriesCsv(const std::string &path, const std::vector<std::string> &columns, Real resume_time)
-    : path_(path), columns_(columns)
+void TimeSeriesCsv::open()
 {
-    checkColumns(path, columns);
-    std::ifstream in(path);
-    if (!in)
-    {
-        open(false);
-        return;
-    }
-    std::string header;
-    std::getline(in, header);
-    if (header != joinHeader(columns))
-        throw InputError("time series '" + path + "' has the columns '" + header + "', not '" + joinHeader(columns) +
-                         "': it belongs to another run");
-    // Rows after the restart time are rewritten by the continued run; a torn last line is dropped.
-    std::string kept = header + "\n";
-    std::string line;
-    while (std::getline(in, line))
-    {
-        if (in.eof())
-            break; // no line break: the row was not finished
-        const std::vector<std::string> fields = splitLine(line);
-        if (fields.size() != columns.size())
-            break;
-        char *end = nullptr;
-        const Real time = std::strtod(fields[0].c_str(), &end);
-        if (end == fields[0].c_str() || time > resume_time)
-            break;
-        kept += line + "\n";
-        ++rows_;
-    }
-    in.close();
-    AtomicFileWriter file(path);
-    file.stream() << kept;
-    file.commit();
-    open(true);
-}
-
-void TimeSeriesCsv::open(bool append)
-{
-    stream_.open(path_, append ? std::ios::app : std::ios::trunc);
+    stream_.open(path_, std::ios::trunc);
     if (!stream_)
-        throw InputError("cannot open time series '" + path_ + "' for writing");
+        throw InputError("cannot open time series '" + path_ + "' for writing: " + std::strerror(errno));
     recordFileWritten(path_); // whole rows only, each flushed as it is written
-    if (!append)
+    append(joinHeader(columns_) + "\n", "its header");
+}
+
+void TimeSeriesCsv::append(const std::string &text, const std::string &what)
+{
+    errno = 0;
+    stream_.write(text.data(), static_cast<std::streamsize>(text.size()));
+    stream_.flush();
+    if (!stream_)
     {
-        stream_ << joinHeader(columns_) << "\n";
-        stream_.flush();
+        // A part of the text may be on disk: cut the file back to its whole rows.
+        const int reason = errno;
+        stream_.close();
+        std::error_code error;
+        std::filesystem::resize_file(path_, whole_bytes_, error);
+        throw InputError("writing " + what + " to time series '" + path_ + "' failed" +
+                         (reason ? std::string(": ") + std::strerror(reason) : std::string()) + "; the file keeps its " +
+                         std::to_string(rows_) + " whole rows");
     }
+    whole_bytes_ += text.size();
 }
 
 void TimeSeriesCsv::writeRow(const std::vector<Real> &values)
@@ -124,10 +103,7 @@ void TimeSeriesCsv::writeRow(const std::vector<Real> &values)
         row.append(text, result.ptr);
     }
     row += '\n';
-    stream_.write(row.data(), static_cast<std::streamsize>(row.size()));
-    stream_.flush();
-    if (!stream_)
-        throw InputError("writing time series '" + path_ + "' failed");
+    append(row, "row " + std::to_string(rows_ + 1));
     ++rows_;
 }
 

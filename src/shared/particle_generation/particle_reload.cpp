@@ -65,6 +65,17 @@ void reloadParticles(SPHBody &body, const std::string &path)
                     << "): a reload file of another body or domain?";
             throw InputError(message.str());
         }
+    // A particle's volume is about dx^d: relaxation keeps the lattice's, and other generators give
+    // a few per cent either way; zero, negative, huge or non-finite volumes are no particles.
+    if (read.size() == 0)
+        throw InputError(path + ": the reload file holds no particles for body '" + body.name() + "'");
+    const Real cell_volume = std::pow(body.dx(), Dimensions);
+    const auto &volumes = read.volumes();
+    for (std::size_t i = 0; i < volumes.size(); ++i)
+        if (!(volumes[i] > 0.01 * cell_volume && volumes[i] < 100.0 * cell_volume))
+            throw InputError(path + ": particle " + std::to_string(i) + " has the volume " + formatReal(volumes[i]) +
+                             ", not within a factor of 100 of dx^" + std::to_string(Dimensions) + " = " +
+                             formatReal(cell_volume) + " of body '" + body.name() + "': a corrupt file or another spacing");
     BaseParticles &particles = body.particles();
     particles.resize(read.size());
     particles.positions() = read.positions();

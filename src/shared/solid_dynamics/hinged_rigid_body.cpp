@@ -21,6 +21,29 @@ SimTK::Vec3 asVec3(const Vecd &v)
 
 bool isFinite(const Vecd &v) { return v.allFinite(); }
 
+/** A Simbody exception's message on one line, without the source file it was thrown in. */
+std::string simbodyReason(const std::string &what)
+{
+    std::string text = what;
+    if (text.rfind("SimTK Exception thrown at", 0) == 0 && text.find('\n') != std::string::npos)
+        text = text.substr(text.find('\n') + 1);
+    std::string line;
+    bool space = false;
+    for (const char c : text)
+    {
+        const bool blank = c == '\n' || c == '\r' || c == '\t' || c == ' ';
+        if (blank)
+            space = !line.empty();
+        else
+        {
+            if (space)
+                line += ' ';
+            line += c, space = false;
+        }
+    }
+    return line;
+}
+
 const HingedBodyProperties &checked(const HingedBodyProperties &p)
 {
     if (!(p.mass > 0.0) || !std::isfinite(p.mass))
@@ -106,12 +129,12 @@ void HingedRigidBody::advance(Real dt)
     }
     catch (const std::exception &e)
     {
-        throw std::runtime_error(std::string("hinged body: Simbody failed at t = ") +
-                                 std::to_string(integrator.getTime()) + " s: " + e.what());
+        throw NumericalBreakdown("hinged body: Simbody's integrator failed at t = " + std::to_string(integrator.getTime()) +
+                                 " s: " + simbodyReason(e.what()));
     }
     simbody_->system.realize(integrator.getState(), SimTK::Stage::Acceleration);
     if (!std::isfinite(angle()) || !std::isfinite(angularVelocity()))
-        throw std::runtime_error("hinged body: the motion turned NaN at t = " + std::to_string(end) + " s");
+        throw NumericalBreakdown("hinged body: the motion turned NaN at t = " + std::to_string(end) + " s");
 }
 
 void HingedRigidBody::setState(Real time, Real angle, Real angular_velocity)

@@ -34,6 +34,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <sstream>
 
 namespace bodyfit
 {
@@ -41,6 +42,13 @@ namespace po = boost::program_options;
 
 namespace
 {
+std::string shortText(double value)
+{
+    std::ostringstream text;
+    text << value;
+    return text.str();
+}
+
 /** The lowest and highest of the top particle heights in columns `width` wide (the free surface). */
 std::pair<Real, Real> surfaceHeightRange(const BaseParticles &particles, Real width)
 {
@@ -131,10 +139,10 @@ try
         throw InputError("--end-time must exceed --settle >= 0, --skin and --relax-steps must be finite and >= 0");
     if (!(perturbation >= 0.0 && perturbation <= 0.5))
         throw InputError("--perturbation must lie in [0, 0.5] (of dx; more moves particles past their neighbours), got " +
-                         std::to_string(perturbation));
+                         shortText(perturbation));
     if (!(c0_factor > 0.0 && c0_factor <= 100.0))
         throw InputError("--c0-factor must lie in (0, 100] (c0 / sqrt(gH); above 100 the acoustic steps are far smaller "
-                         "than weak compressibility needs), got " + std::to_string(c0_factor));
+                         "than weak compressibility needs), got " + shortText(c0_factor));
     const std::map<std::string, PressureGradientNormalisation> normalisations = {
         {"none", PressureGradientNormalisation::none},
         {"lattice", PressureGradientNormalisation::lattice},

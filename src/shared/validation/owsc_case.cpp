@@ -5,6 +5,7 @@
 #include "written_files.h"
 
 #include <cmath>
+#include <filesystem>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -60,7 +61,8 @@ RunFiles OwscCaseOptions::runFiles(const std::string &name, InitialParticles kin
 OwscCommandLine::OwscCommandLine(const std::string &name, int resolution, double end_time, const std::string &stroke)
     : FluidCaseCommandLine("OWSC: regular waves (H = 0.2 m, T = 2 s) on a hinged flap in Wei et al.'s wave tank "
                            "(--resolution: particles across the flap's 0.12 m; 4 is dx = 0.03 m).",
-                           resolution, "output/" + name, end_time, "s", 0.02)
+                           resolution, "output/" + name, end_time, "s", 0.02),
+      name_(name)
 {
     options_.stroke = stroke;
     RunSettings &s = options_.settings;
@@ -95,10 +97,8 @@ OwscCommandLine::OwscCommandLine(const std::string &name, int resolution, double
          "relax the body-fitted particles and calibrate the stroke again even if their files exist");
 }
 
-bool OwscCommandLine::parse(int argc, char *argv[])
+void OwscCommandLine::checkCaseOptions()
 {
-    if (!FluidCaseCommandLine::parse(argc, argv))
-        return false;
     OwscCaseOptions &o = options_;
     RunSettings &s = o.settings;
     o.run = FluidCaseCommandLine::options(), o.fluid = fluidOptions();
@@ -163,7 +163,11 @@ bool OwscCommandLine::parse(int argc, char *argv[])
         if (end == o.stroke.c_str() || *end != '\0' || !(s.stroke_gain > 0.0) || !std::isfinite(s.stroke_gain))
             throw InputError("--stroke must be calibrated, biesel or a positive number (Biesel's stroke times it), not '" + o.stroke + "'");
     }
-    return true;
+    // Every run to resume has its restart file, before the first one runs.
+    for (const InitialParticles kind : o.initial)
+        if (s.resume && !o.fluid.dry_run && !std::filesystem::exists(o.runFiles(name_, kind, s).restart))
+            throw InputError("--resume: there is no restart file '" + o.runFiles(name_, kind, s).restart + "' of the " +
+                             nameOf(kind) + " run (--restart-interval writes it)");
 }
 
 RunSettings strokeSettings(const OwscCaseOptions &options, const OwscGeometry &geometry)

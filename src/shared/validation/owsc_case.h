@@ -38,13 +38,15 @@ class OwscCommandLine : public FluidCaseCommandLine
   public:
     /** The case's defaults: particles across the flap, end time and --stroke. */
     OwscCommandLine(const std::string &name, int resolution, double end_time, const std::string &stroke);
-    /** As FluidCaseCommandLine::parse, then every OWSC option checked (InputError naming it). */
-    bool parse(int argc, char *argv[]);
     const OwscCaseOptions &options() const { return options_; }
+
+  protected:
+    /** Every OWSC option checked (InputError naming it), and the options filled in. */
+    void checkCaseOptions() override;
 
   private:
     OwscCaseOptions options_;
-    std::string initial_ = "both", inertia_about_ = "centre";
+    std::string name_, initial_ = "both", inertia_about_ = "centre";
     bool no_flap_ = false, allow_thin_flap_ = false;
 };
 

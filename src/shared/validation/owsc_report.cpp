@@ -71,8 +71,9 @@ void plotRuns(const std::string &folder, const std::map<std::string, OwscRecord>
         {"WP00", "elevation 1 m from the piston (m)"}, {"WP04", "elevation at WP04 (m)"}, {"WP05", "elevation at WP05 (m)"}, {"WP12", "elevation at WP12 (m)"},
         {"angle", "flap angle (deg, anticlockwise)"}, {"PS01", "pressure PS01 (Pa)"}, {"PS03", "pressure PS03 (Pa)"},
         {"PS05", "pressure PS05 (Pa)"}, {"PS13", "pressure PS13 (Pa)"}, {"torque", "torque about the hinge (N m)"}};
-    for (const auto &[column, label] : labels)
+    for (const auto &entry : labels)
     {
+        const std::string &column = entry.first, &label = entry.second; // named: a lambda captures it
         const auto finite = [&](const auto &run) {
             const std::vector<Real> &v = run.second[column];
             return std::any_of(v.begin(), v.end(), [](Real x) { return std::isfinite(x); });

@@ -71,6 +71,8 @@ try
             stepper->advanceTo(end);
         while (!stepper && time < end * (1.0 - 1e-12)) // one advection step
         {
+            if (stopRequested()) // SIGINT or SIGTERM: end here, the files whole
+                throwIfStopRequested("at t = " + std::to_string(time) + " s");
             health_check.setStep(statistics.advection_steps, time);
             health_check.exec();
             water_inner.update();

@@ -24,3 +24,27 @@ set_tests_properties(owsc_2d_dry_run owsc_2d_flap_too_thin owsc_2d_breaking_wave
 add_test(NAME owsc_2d_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:test_2d_owsc>
          ${CMAKE_CURRENT_BINARY_DIR}/restart)
 set_tests_properties(owsc_2d_restart PROPERTIES LABELS "case;fluid" TIMEOUT 600)
+# Refused before the run, each with a message naming the option (they ran 0 steps, hung or ended in
+# an internal error or a Simbody exception dump).
+function(owsc_2d_refusal name expected)
+  add_test(NAME owsc_2d_refuses_${name} COMMAND test_2d_owsc ${ARGN} --output ${CMAKE_CURRENT_BINARY_DIR}/refused_${name})
+  set_tests_properties(owsc_2d_refuses_${name} PROPERTIES LABELS "case;fluid" PASS_REGULAR_EXPRESSION "${expected}")
+endfunction()
+owsc_2d_refusal(infinite_end_time "error: --end-time must be positive and finite, got inf" --end-time inf)
+owsc_2d_refusal(too_many_samples "error: --sample is too small" --sample 1e-300)
+owsc_2d_refusal(huge_sound_speed "error: --c0-factor must lie in \\(0, 100\\]" --c0-factor 1e300)
+owsc_2d_refusal(stiff_power_take_off "error: --pto-damping 100000 N m s would stop the flap within" --pto-damping 1e5)
+owsc_2d_refusal(unresolved_period "error: --period 0.05 s makes waves 0.00390327 m long" --period 0.05)
+owsc_2d_refusal(negative_picture_time "error: --picture-time must be finite and >= 0, got -5" --picture-time -5)
+owsc_2d_refusal(stray_argument "error: too many positional options" stray)
+owsc_2d_refusal(negative_seed "error: --seed must be a whole number >= 0" --seed -1)
+owsc_2d_refusal(resume_without_restart "error: --resume: there is no restart file .*test_2d_owsc_lattice.restart" --resume)
+# Fitted particles: a run that made them resumes; they are remade when made otherwise (more
+# relaxation steps) and refused when changed; an edited wave calibration is refused.
+add_test(NAME owsc_2d_fitted_particles_and_calibration COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_fitted_particles.sh
+         $<TARGET_FILE:test_2d_owsc> ${CMAKE_CURRENT_BINARY_DIR}/fitted_particles)
+set_tests_properties(owsc_2d_fitted_particles_and_calibration PROPERTIES LABELS "case;fluid" TIMEOUT 600)
+# One run per output folder, and SIGINT ends a run with a message, exit status 130 and whole files.
+add_test(NAME owsc_2d_lock_and_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_lock_and_signal.sh
+         $<TARGET_FILE:test_2d_owsc> ${CMAKE_CURRENT_BINARY_DIR}/lock_and_signal)
+set_tests_properties(owsc_2d_lock_and_signal PROPERTIES LABELS "case;fluid" TIMEOUT 300)
