@@ -52,6 +52,7 @@ RunFiles OwscCaseOptions::runFiles(const std::string &name, InitialParticles kin
     files.identity.add("settle", s.settle).add("sample", s.sample).add("wave_height", s.wave_height).add("period", s.period);
     files.identity.add("ramp", s.ramp).add("stroke_gain", s.stroke_gain).add("beach_rate", s.beach_rate).add("settle_rate", s.settle_rate);
     files.identity.add("flap_mass", s.flap.mass).add("flap_inertia", s.flap.inertia).add("inertia_about_hinge", s.flap.inertia_about_hinge);
+    files.identity.add("centre_of_mass_x", s.flap.centre_of_mass[0]).add("centre_of_mass_y", s.flap.centre_of_mass[1]);
     files.identity.add("pto_damping", s.flap.damping).add("snapshot_interval", s.snapshot_interval).add("picture_time", s.picture_time);
     if (kind == InitialParticles::fitted)
         files.identity.add("relax_steps", fitting.relax_steps).add("perturbation", fitting.perturbation).add("seed", (long long)fitting.seed);
@@ -85,6 +86,9 @@ OwscCommandLine::OwscCommandLine(const std::string &name, int resolution, double
         ("stroke", po::value(&options_.stroke)->default_value(options_.stroke),
          "the piston's stroke: calibrated (empty-tank runs until WP04 sees --wave-height), biesel (linear theory's), "
          "or a number (Biesel's times it)")                                                                           //
+        ("centre-of-mass", po::value(&centre_of_mass_)->default_value(centre_of_mass_),
+         "where the flap's centre of mass is: centroid (of the flap's shape, a uniform flap) or hinge (SPHinXsys's "
+         "model: gravity then turns the flap not at all, buoyancy alone rights it)")                                //
         ("inertia-about", po::value(&inertia_about_)->default_value(inertia_about_),
          "the axis the flap's 1.84 kg m^2 is about: centre (of mass, at the flap's centroid) or hinge")              //
         ("pto-damping", po::value(&s.flap.damping)->default_value(0.0), "linear damping on the hinge, N m s")         //
@@ -115,6 +119,9 @@ void OwscCommandLine::checkCaseOptions()
     if (inertia_about_ != "centre" && inertia_about_ != "hinge")
         throw InputError("--inertia-about must be centre or hinge, not '" + inertia_about_ + "'");
     s.flap.inertia_about_hinge = inertia_about_ == "hinge";
+    if (centre_of_mass_ != "centroid" && centre_of_mass_ != "hinge")
+        throw InputError("--centre-of-mass must be centroid or hinge, not '" + centre_of_mass_ + "'");
+    s.flap.centre_of_mass = centre_of_mass_ == "hinge" ? OwscGeometry::hinge() : OwscGeometry::flapCentroid();
     const int resolution = o.run.resolution;
     if (resolution < 3 && !(allow_thin_flap_ && resolution >= 2))
         throw InputError("--resolution " + std::to_string(resolution) +

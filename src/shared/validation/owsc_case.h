@@ -46,7 +46,7 @@ class OwscCommandLine : public FluidCaseCommandLine
 
   private:
     OwscCaseOptions options_;
-    std::string name_, initial_ = "both", inertia_about_ = "centre";
+    std::string name_, initial_ = "both", inertia_about_ = "centre", centre_of_mass_ = "centroid";
     bool no_flap_ = false, allow_thin_flap_ = false;
 };
 

@@ -48,3 +48,7 @@ set_tests_properties(owsc_2d_fitted_particles_and_calibration PROPERTIES LABELS 
 add_test(NAME owsc_2d_lock_and_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_lock_and_signal.sh
          $<TARGET_FILE:test_2d_owsc> ${CMAKE_CURRENT_BINARY_DIR}/lock_and_signal)
 set_tests_properties(owsc_2d_lock_and_signal PROPERTIES LABELS "case;fluid" TIMEOUT 300)
+# With SPHinXsys's flap model the flap swings as SPHinXsys's own 2-D OWSC does (../shared/reference).
+add_test(NAME owsc_2d_sphinxsys_flap_model COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sphinxsys_flap.sh
+         $<TARGET_FILE:test_2d_owsc> ${CMAKE_CURRENT_BINARY_DIR}/sphinxsys_flap)
+set_tests_properties(owsc_2d_sphinxsys_flap_model PROPERTIES LABELS "case;fluid" TIMEOUT 600)
