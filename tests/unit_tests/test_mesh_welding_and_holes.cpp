@@ -101,9 +101,21 @@ TEST(MeshWelding, CopiesARoundingApartBecomeOneVertex)
             EXPECT_LT((soup.vertices[soup.triangles[t][k]] - sphere.vertices[sphere.triangles[t][k]]).norm(), 1e-11);
 }
 
+TEST(MeshWelding, CopiesRoundedToNineDigitsBecomeOneVertex)
+{
+    // Each coordinate moved by up to 2e-9 of the size, as an exporter rounding to 9 significant
+    // digits leaves it: copies up to 2 sqrt(3) 2e-9 = 6.9e-9 of the size apart, within the welding
+    // distance, are one vertex again and the sphere is closed.
+    const SurfaceMesh sphere = makeIcosphere(1.0, 3);
+    TriangleMeshShape soup("rounded", triangleSoup(sphere, 2e-9));
+    EXPECT_EQ(soup.repairReport().open_edges, 0u);
+    EXPECT_TRUE(soup.repairReport().isClosed());
+    EXPECT_EQ(soup.repairReport().welded_vertices, 3 * sphere.triangles.size() - sphere.vertices.size());
+}
+
 TEST(MeshWelding, VerticesFartherApartThanTheToleranceStayApart)
 {
-    // A sliver triangle whose short edge is 1e-7 of the mesh's size (100 times the welding
+    // A sliver triangle whose short edge is 1e-7 of the mesh's size (10 times the welding
     // distance) keeps its three corners.
     SurfaceMesh mesh = makeIcosphere(1.0, 2);
     const int n = static_cast<int>(mesh.vertices.size());

@@ -8,11 +8,12 @@
 namespace bodyfit
 {
 /** Welding distance relative to the mesh's bounding-box diagonal. Copies of one vertex written by
- *  a double-precision exporter differ by ~1e-16..1e-12 of the size; no edge a particle generator
- *  can resolve is shorter than ~1e-6 of it (a million particles across), so 1e-9 separates the
- *  two by three orders of magnitude either way. Single-precision STL cannot hold a distance that
- *  small unless its copies are bit-identical (welded before this anyway). */
-constexpr Real relative_welding_distance = 1.0e-9;
+ *  a double-precision exporter differ by ~1e-16..1e-12 of the size, and by up to ~5e-9 of it when
+ *  it rounds them to 9 significant digits; no edge a particle generator can resolve is shorter
+ *  than ~1e-6 of it (a million particles across), so 1e-8 separates the two by two orders of
+ *  magnitude either way. Single-precision STL cannot hold a distance that small unless its copies
+ *  are bit-identical (welded before this anyway). */
+constexpr Real relative_welding_distance = 1.0e-8;
 /** And at most this fraction of the median edge length: parts far apart make the diagonal large
  *  against their own edges. */
 constexpr Real relative_welding_distance_to_edge = 1.0e-6;
