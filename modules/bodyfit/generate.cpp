@@ -37,6 +37,7 @@ void onInterrupt(int signal_number)
         g_pending_signal.store(signal_number);
         return;
     }
+    OutputFolder::removeEmptyFoldersOnSignal(); // nothing was written into them yet
     static const char message[] = "\nbodyfit: interrupted\n";
     [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, message, sizeof(message) - 1);
     ::_exit(128 + signal_number);

@@ -15,6 +15,22 @@ namespace bodyfit_cli
 namespace
 {
 const char staging_prefix[] = ".bodyfit-staging-";
+// The folders a signal handler may remove: fixed buffers, as a handler cannot allocate.
+char staging_on_signal[4096] = "", created_on_signal[4096] = "";
+
+void keepForSignal(char (&buffer)[4096], const std::string &path)
+{
+    if (path.size() < sizeof(buffer))
+        std::memcpy(buffer, path.c_str(), path.size() + 1);
+}
+} // namespace
+
+void OutputFolder::removeEmptyFoldersOnSignal()
+{
+    if (staging_on_signal[0] != '\0')
+        ::rmdir(staging_on_signal);
+    if (created_on_signal[0] != '\0')
+        ::rmdir(created_on_signal);
 }
 
 const std::vector<std::string> &OutputFolder::knownFileNames()
@@ -42,10 +58,14 @@ OutputFolder::OutputFolder(const std::string &path) : path_(path)
             std::filesystem::remove_all(entry.path(), error);
     staging_ = (std::filesystem::path(path) / (staging_prefix + std::to_string(::getpid()))).string();
     bodyfit::createDirectories(staging_);
+    keepForSignal(staging_on_signal, staging_);
+    if (created_)
+        keepForSignal(created_on_signal, path);
 }
 
 OutputFolder::~OutputFolder()
 {
+    staging_on_signal[0] = created_on_signal[0] = '\0';
     std::error_code error;
     if (!staging_.empty())
         std::filesystem::remove_all(staging_, error);

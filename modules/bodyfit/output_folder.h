@@ -37,6 +37,10 @@ class OutputFolder
      *  the previous set that were not staged; throws bodyfit::InputError if a move fails. */
     void publish(const std::vector<std::string> &file_names);
 
+    /** For a signal handler about to end the process: removes this run's staging folder, and the
+     *  output folder if this run made it, each only if empty (rmdir, which a handler may call). */
+    static void removeEmptyFoldersOnSignal();
+
   private:
     std::string path_;
     std::string staging_;

@@ -102,6 +102,16 @@ sleep 0.3
 kill -TERM $victim 2>/dev/null
 wait $victim 2>/dev/null
 
+# SIGINT during the relaxation: status 130, and no staging folder left behind.
+"$program" generate "$mesh" --dx 3 --steps 100000 --quiet --out "$out" >/dev/null 2>&1 &
+victim=$!
+for _ in $(seq 100); do ls -d "$out"/.bodyfit-staging-* >/dev/null 2>&1 && break; sleep 0.1; done
+kill -INT $victim
+wait $victim
+status=$?
+check "a run interrupted while relaxing exits 130 (exit $status) and leaves no staging folder" \
+    bash -c "[ $status -eq 130 ] && ! ls -d '$out'/.bodyfit-staging-* >/dev/null 2>&1"
+
 # The next run cleans up: only its own files, the earlier runs' ply, vtp, h5part gone, no staging.
 "$program" generate "$mesh" --dx 8 --steps 5 --format csv --quiet --out "$out" >/dev/null 2>&1
 check "a later run with csv only leaves only its own set (exit $?)" consistent "$out"
