@@ -2,7 +2,8 @@
 // test_2d_owsc runs them; dx = 0.03 m by default: the paper's spacing and SPHinXsys's 2-D OWSC case) with 1
 // and 2 threads; bench_owsc_3d is the same program on the 3-D tank (--resolution 2: dx = 0.06 m). Reports the wall time of the time stepping (set-up and output excluded, as in
 // SPHinXsys's figure), acoustic particle-steps per second over all particles, the share of the
-// wall time Simbody takes, and the peak resident bytes per particle.
+// wall time Simbody takes, the shares of the scheme's parts, and the peak resident bytes per
+// particle.
 #include "lattice_generator.h"
 #include "memory_estimate.h"
 #include "owsc_run.h"
@@ -62,6 +63,13 @@ try
                   << particles * st.acoustic_steps / st.seconds << " particle-steps/s), Simbody "
                   << 100.0 * record.simbody_seconds / st.seconds << " %, peak "
                   << peakResidentMemoryBytes() / particles << " bytes per particle\n";
+        const FluidStepShares &s = st.shares;
+        const auto share = [&](double seconds) { return 100.0 * seconds / st.seconds; };
+        std::cout << std::setprecision(3) << "  shares of the wall time: pressure relaxation " << share(s.pressure_relaxation)
+                  << " %, density relaxation " << share(s.density_relaxation) << " %, density summation "
+                  << share(s.density_summation) << " %, neighbour lists " << share(s.neighbour_lists) << " %, time steps "
+                  << share(s.time_steps) << " %, other terms " << share(s.other_terms) << " %, piston, flap and damping "
+                  << share(s.actions) << " %\n";
     }
     return 0;
 }

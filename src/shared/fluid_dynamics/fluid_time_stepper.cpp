@@ -54,7 +54,15 @@ void FluidTimeStepper::rebuildNeighbourLists()
 
 void FluidTimeStepper::advanceTo(Real end_time)
 {
-    const auto start = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    auto lap = start;
+    FluidStepShares &shares = statistics_.shares;
+    const auto charge = [&lap](double &seconds) { // the time since the last charge, to one part
+        const auto now = Clock::now();
+        seconds += std::chrono::duration<double>(now - lap).count();
+        lap = now;
+    };
     const Real skin = fluid_.cellLinkedList().skin();
     while (time_ < end_time * (1.0 - 1e-12))
     {
@@ -62,32 +70,43 @@ void FluidTimeStepper::advanceTo(Real end_time)
             throwIfStopRequested("at t = " + std::to_string(time_) + " s, between two steps");
         health_check_.setStep(statistics_.advection_steps, time_);
         health_check_.exec();
+        charge(shares.time_steps);
         if (skin <= 0.0 || fluid_.neighboursNeedRebuild())
             rebuildNeighbourLists();
+        charge(shares.neighbour_lists);
         const Real advection_dt = std::min(advection_step_.exec(), end_time - time_);
+        charge(shares.time_steps);
         gravity_.exec();
         density_summation_.exec();
+        charge(shares.density_summation);
         if (arrangement_consistency_)
             setGradientScale(1.0 / arrangement_consistency_->exec());
         if (viscous_)
             viscous_->exec();
         if (transport_)
             transport_->exec();
+        charge(shares.other_terms);
         for (auto &action : advection_actions_)
             action(time_, advection_dt);
+        charge(shares.actions);
 
         Real relaxation_time = 0.0;
         while (relaxation_time < advection_dt * (1.0 - 1e-12))
         {
             const Real dt = std::min(acoustic_step_.exec(), advection_dt - relaxation_time);
+            charge(shares.time_steps);
             for (auto &action : acoustic_actions_)
                 action(time_ + dt, dt);
+            charge(shares.actions);
             // Within this step no particle moves more than about (largest speed) dt; rebuild
             // before that could carry a pair across the skin.
             if (skin > 0.0 && 2.0 * acoustic_step_.largestSpeed() * dt > fluid_.neighbourMoveAllowance())
                 rebuildNeighbourLists();
+            charge(shares.neighbour_lists);
             pressure_relaxation_.exec(dt);
+            charge(shares.pressure_relaxation);
             density_relaxation_.exec(dt);
+            charge(shares.density_relaxation);
             relaxation_time += dt;
             time_ += dt;
             ++statistics_.acoustic_steps;
@@ -99,7 +118,8 @@ void FluidTimeStepper::advanceTo(Real end_time)
             fluid_.sortParticlesByCell();
             ++statistics_.list_builds;
         }
+        charge(shares.neighbour_lists);
     }
-    statistics_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    statistics_.seconds += std::chrono::duration<double>(Clock::now() - start).count();
 }
 } // namespace bodyfit

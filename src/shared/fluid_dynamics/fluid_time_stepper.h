@@ -55,11 +55,24 @@ struct FluidTimeStepperOptions
     bool pair_list = true;
 };
 
+/** Wall time inside advanceTo by part of the scheme, s. */
+struct FluidStepShares
+{
+    double neighbour_lists = 0.0;     // cell lists, pair lists and the sorting
+    double time_steps = 0.0;          // the advection and acoustic step sizes, and the health check
+    double density_summation = 0.0;   // with gravity
+    double pressure_relaxation = 0.0; // the momentum equation's acoustic half step
+    double density_relaxation = 0.0;  // the continuity equation's
+    double other_terms = 0.0;         // viscosity, transport-velocity correction, consistency
+    double actions = 0.0;             // the case's: damping zones, moving walls, hinged bodies
+};
+
 struct FluidStepStatistics
 {
     std::size_t advection_steps = 0, acoustic_steps = 0, list_builds = 0;
     double particle_acoustic_steps = 0.0; // fluid particles times acoustic steps
     double seconds = 0.0;                 // wall time inside advanceTo
+    FluidStepShares shares;
 };
 
 class FluidTimeStepper
