@@ -140,6 +140,9 @@ try
     if (!(perturbation >= 0.0 && perturbation <= 0.5))
         throw InputError("--perturbation must lie in [0, 0.5] (of dx; more moves particles past their neighbours), got " +
                          shortText(perturbation));
+    if (relax_steps == 0 && !command_line.values()["perturbation"].defaulted())
+        throw InputError("--perturbation perturbs the lattice before the relaxation, and --relax-steps 0 starts from the "
+                         "lattice itself: give --relax-steps, or leave --perturbation out");
     if (!(c0_factor > 0.0 && c0_factor <= 100.0))
         throw InputError("--c0-factor must lie in (0, 100] (c0 / sqrt(gH); above 100 the acoustic steps are far smaller "
                          "than weak compressibility needs), got " + shortText(c0_factor));

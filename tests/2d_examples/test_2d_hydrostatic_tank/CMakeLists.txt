@@ -22,3 +22,8 @@ set_tests_properties(hydrostatic_tank_2d_refuses_infinite_end_time PROPERTIES LA
 add_test(NAME hydrostatic_tank_2d_refuses_large_perturbation COMMAND test_2d_hydrostatic_tank --perturbation 5 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(hydrostatic_tank_2d_refuses_large_perturbation PROPERTIES LABELS "case;fluid"
                      PASS_REGULAR_EXPRESSION "error: --perturbation must lie in \\[0, 0.5\\]")
+# A perturbation without relaxation was silently ignored.
+add_test(NAME hydrostatic_tank_2d_refuses_perturbation_without_relaxation
+         COMMAND test_2d_hydrostatic_tank --relax-steps 0 --perturbation 0.2 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
+set_tests_properties(hydrostatic_tank_2d_refuses_perturbation_without_relaxation PROPERTIES LABELS "case;fluid"
+                     PASS_REGULAR_EXPRESSION "error: --perturbation perturbs the lattice before the relaxation")
