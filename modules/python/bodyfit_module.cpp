@@ -64,7 +64,10 @@ std::string pathText(const py::handle &path)
     const py::object text = py::module_::import("os").attr("fspath")(path);
     if (!py::isinstance<py::str>(text))
         throw py::type_error("the path must be a str or os.PathLike giving a str, got " + typeName(text));
-    return text.cast<std::string>();
+    const std::string value = text.cast<std::string>();
+    if (value.find('\0') != std::string::npos) // the file system would read it only up to there
+        throw py::value_error("the path holds a NUL character: '" + value.substr(0, value.find('\0')) + "\\0...'");
+    return value;
 }
 
 GenerateOptions parseGenerateArguments(const std::string &mesh, const py::handle &dx, const py::handle &steps,

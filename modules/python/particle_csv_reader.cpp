@@ -98,6 +98,9 @@ CsvColumns readCsvColumns(const std::string &path)
             if (field.empty() || parsed_end != field.c_str() + field.size() || (errno == ERANGE && std::abs(value) > 1.0))
                 throw InputError(what + " line " + std::to_string(line_number) + ", column '" + csv.names[column] +
                                  "': '" + field + "' is not a number");
+            if (!std::isfinite(value)) // bodyfit writes no NaN or infinity: such a file was changed
+                throw InputError(what + " line " + std::to_string(line_number) + ", column '" + csv.names[column] +
+                                 "': '" + field + "' is not a finite number");
             csv.values[column].push_back(value);
             ++column;
             if (comma == std::string::npos)

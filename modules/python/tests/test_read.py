@@ -41,6 +41,8 @@ def test_csv_with_quoted_names_and_crlf(tmp_path):
     (b"x,y\n1,2,3\n", " line 2 has 3 fields, the header 2"),
     (b"x,y\n1,two\n", " line 2, column 'y': 'two' is not a number"),
     (b"x,x\n1,2\n", ": the header names column 'x' twice"),
+    (b"x,y\n1,nan\n", " line 2, column 'y': 'nan' is not a finite number"),
+    (b"x,y\n-inf,2\n", " line 2, column 'x': '-inf' is not a finite number"),
 ])
 def test_bad_csv_names_the_problem(tmp_path, content, message):
     path = tmp_path / "bad.csv"
@@ -90,3 +92,8 @@ def test_h5part_file_datasets_become_keys(cli, sphere, tmp_path):
     broken.write_bytes(b"not hdf5")
     with pytest.raises(bodyfit.InputError, match="broken.h5part"):
         bodyfit.read(broken)
+
+
+def test_a_path_with_a_nul_character_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="the path holds a NUL character"):
+        bodyfit.read(str(tmp_path / "particles.csv") + "\0.reload")
