@@ -2,6 +2,7 @@
 // argv[1..] (argv[0] is "bodyfit"), so seeds are command lines with NULs between the words.
 // Only the parsing runs; a command that parses is not executed.
 #include "bodyfit_error.h"
+#include "fuzz_input_file.h"
 #include "cli_options.h"
 
 #include <string>
@@ -9,17 +10,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    std::vector<std::string> words{"bodyfit"};
-    words.emplace_back();
-    for (std::size_t i = 0; i < size; ++i)
-    {
-        if (data[i] == 0)
-            words.emplace_back();
-        else
-            words.back() += static_cast<char>(data[i]);
-    }
-    if (size == 0)
-        words.pop_back();
+    std::vector<std::string> words = bodyfit_fuzz::commandLineWords("bodyfit", data, size);
     std::vector<const char *> argv;
     for (const auto &word : words)
         argv.push_back(word.c_str());

@@ -43,4 +43,19 @@ std::string writeInputFile(const std::uint8_t *data, std::size_t size, const std
     }
     return path;
 }
+std::vector<std::string> commandLineWords(const std::string &program, const std::uint8_t *data, std::size_t size)
+{
+    std::vector<std::string> words{program};
+    if (size == 0)
+        return words;
+    words.emplace_back();
+    for (std::size_t i = 0; i < size; ++i)
+    {
+        if (data[i] == 0)
+            words.emplace_back();
+        else
+            words.back() += static_cast<char>(data[i]);
+    }
+    return words;
+}
 } // namespace bodyfit_fuzz

@@ -180,17 +180,12 @@ void OwscCommandLine::checkCaseOptions()
 RunSettings strokeSettings(const OwscCaseOptions &options, const OwscGeometry &geometry)
 {
     RunSettings s = options.settings;
-    const auto maker = [&] {
-        PistonWaveMakerSettings wave;
-        wave.wave_height = s.wave_height, wave.period = s.period, wave.depth = geometry.depth, wave.stroke_gain = s.stroke_gain;
-        return PistonWaveMaker(wave);
-    };
-    requireMakeableWave(geometry, maker());
+    requireMakeableWave(geometry, PistonWaveMaker(pistonWave(s)));
     if (s.calibrated_stroke && !options.fluid.dry_run)
     {
         s.stroke_gain = calibratedStrokeGain(s, geometry.dx, options.c0(), options.run.threads, options.run.output,
                                              options.fitting.regenerate);
-        requireMakeableWave(geometry, maker());
+        requireMakeableWave(geometry, PistonWaveMaker(pistonWave(s)));
     }
     return s;
 }
@@ -198,9 +193,7 @@ RunSettings strokeSettings(const OwscCaseOptions &options, const OwscGeometry &g
 void printEstimate(const std::string &name, OwscBodies &bodies, const OwscCaseOptions &options, const RunSettings &s)
 {
     const OwscGeometry &g = bodies.geometry;
-    PistonWaveMakerSettings wave;
-    wave.wave_height = s.wave_height, wave.period = s.period, wave.depth = g.depth, wave.stroke_gain = s.stroke_gain;
-    const PistonWaveMaker maker(wave);
+    const PistonWaveMaker maker(pistonWave(s));
     const std::size_t particles = bodies.water.particles().size() + bodies.solidParticles();
     const FluidRunEstimate estimate(particles, s.end_time, options.c0(), std::sqrt(g.g * g.depth), s.smoothing_ratio * g.dx);
     std::cout << name << ": dx = " << g.dx << " m, " << bodies.water.particles().size() << " water and "

@@ -38,6 +38,14 @@ HingedBodyProperties hingedFlap(const FlapModel &model)
     return p;
 }
 
+PistonWaveMakerSettings pistonWave(const RunSettings &s)
+{
+    PistonWaveMakerSettings wave;
+    wave.wave_height = s.wave_height, wave.period = s.period, wave.depth = OwscGeometry::depth, wave.g = OwscGeometry::g;
+    wave.start = s.settle, wave.ramp = s.ramp, wave.stroke_gain = s.stroke_gain;
+    return wave;
+}
+
 Real wp04From(const RunSettings &s)
 {
     return s.settle + 3.99 / groupVelocity(2.0 * M_PI / s.period, OwscGeometry::depth, OwscGeometry::g) + s.period;
@@ -90,10 +98,7 @@ OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const RunFi
         beach_damping.exec(dt);
     });
 
-    PistonWaveMakerSettings wave;
-    wave.wave_height = settings.wave_height, wave.period = settings.period, wave.depth = g.depth, wave.g = g.g;
-    wave.start = settings.settle, wave.ramp = settings.ramp, wave.stroke_gain = settings.stroke_gain;
-    const PistonWaveMaker maker(wave);
+    const PistonWaveMaker maker(pistonWave(settings));
     BodyPartByParticle plate(bodies.piston, "Plate", everywhere);
     SimpleDynamics<PrescribedMotion> piston_motion(plate, maker.motionFunction());
 

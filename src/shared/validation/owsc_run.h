@@ -11,6 +11,7 @@
 #include "fluid_time_stepper.h"
 #include "hinged_rigid_body.h"
 #include "owsc_bodies.h"
+#include "piston_wave_maker.h"
 #include "run_restart.h"
 
 #include <string>
@@ -70,6 +71,9 @@ struct RunFiles
 /** The hinge's properties for the flap's model; InputError for an inertia about the hinge below
  *  m d^2. */
 HingedBodyProperties hingedFlap(const FlapModel &model);
+
+/** The piston's wave for these settings in the OWSC tank: from `settle`, ramped with `ramp`. */
+PistonWaveMakerSettings pistonWave(const RunSettings &settings);
 
 /** The start of WP04's whole periods: after the first wave has passed it at the group velocity,
  *  plus one period. */

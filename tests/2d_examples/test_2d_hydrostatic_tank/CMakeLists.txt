@@ -15,14 +15,14 @@ set_tests_properties(hydrostatic_tank_2d_low_sound_speed PROPERTIES PASS_REGULAR
 add_test(NAME hydrostatic_tank_2d_bad_normalisation COMMAND test_2d_hydrostatic_tank --gradient-normalisation kernel --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(hydrostatic_tank_2d_bad_normalisation PROPERTIES PASS_REGULAR_EXPRESSION "error: --gradient-normalisation must be arrangement, lattice or none, not 'kernel'")
 set_tests_properties(hydrostatic_tank_2d_dry_run hydrostatic_tank_2d_low_sound_speed hydrostatic_tank_2d_bad_normalisation PROPERTIES LABELS "case;fluid")
-# Refused before the run (an infinite end time hung, and a perturbation of 5 dx was taken).
+# Refused before the run: an infinite end time, and a perturbation of more than half a spacing.
 add_test(NAME hydrostatic_tank_2d_refuses_infinite_end_time COMMAND test_2d_hydrostatic_tank --end-time inf --settle 0.5 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(hydrostatic_tank_2d_refuses_infinite_end_time PROPERTIES LABELS "case;fluid"
                      PASS_REGULAR_EXPRESSION "error: --end-time must be positive and finite, got inf")
 add_test(NAME hydrostatic_tank_2d_refuses_large_perturbation COMMAND test_2d_hydrostatic_tank --perturbation 5 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(hydrostatic_tank_2d_refuses_large_perturbation PROPERTIES LABELS "case;fluid"
                      PASS_REGULAR_EXPRESSION "error: --perturbation must lie in \\[0, 0.5\\]")
-# A perturbation without relaxation was silently ignored.
+# A perturbation without relaxation, which would change nothing, is refused.
 add_test(NAME hydrostatic_tank_2d_refuses_perturbation_without_relaxation
          COMMAND test_2d_hydrostatic_tank --relax-steps 0 --perturbation 0.2 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(hydrostatic_tank_2d_refuses_perturbation_without_relaxation PROPERTIES LABELS "case;fluid"

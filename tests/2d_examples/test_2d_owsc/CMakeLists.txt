@@ -24,8 +24,7 @@ set_tests_properties(owsc_2d_dry_run owsc_2d_flap_too_thin owsc_2d_breaking_wave
 add_test(NAME owsc_2d_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:test_2d_owsc>
          ${CMAKE_CURRENT_BINARY_DIR}/restart)
 set_tests_properties(owsc_2d_restart PROPERTIES LABELS "case;fluid" TIMEOUT 600)
-# Refused before the run, each with a message naming the option (they ran 0 steps, hung or ended in
-# an internal error or a Simbody exception dump).
+# Options no run can take: refused before the run, each with a message naming the option.
 function(owsc_2d_refusal name expected)
   add_test(NAME owsc_2d_refuses_${name} COMMAND test_2d_owsc ${ARGN} --output ${CMAKE_CURRENT_BINARY_DIR}/refused_${name})
   set_tests_properties(owsc_2d_refuses_${name} PROPERTIES LABELS "case;fluid" PASS_REGULAR_EXPRESSION "${expected}")

@@ -10,7 +10,7 @@ add_test(NAME hydrostatic_tank_3d_low_sound_speed COMMAND test_3d_hydrostatic_ta
 set_tests_properties(hydrostatic_tank_3d_low_sound_speed PROPERTIES PASS_REGULAR_EXPRESSION "error: fluid 'water': the sound speed c0")
 set_tests_properties(hydrostatic_tank_3d_dry_run hydrostatic_tank_3d_low_sound_speed PROPERTIES LABELS "case;fluid")
 # At H/dx = 10 the 0.5 m tank leaves no bottom probe a kernel's reach from both side walls: an
-# InputError before the run (it crashed when the empty probe grid was read).
+# InputError before the run.
 add_test(NAME hydrostatic_tank_3d_too_coarse_for_probes COMMAND test_3d_hydrostatic_tank --resolution 10 --output ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(hydrostatic_tank_3d_too_coarse_for_probes PROPERTIES LABELS "case;fluid"
                      PASS_REGULAR_EXPRESSION "error: --resolution 10: the tank is narrower than the two kernel reaches")
