@@ -8,6 +8,7 @@
 
 #include "bodyfit.h"
 #include "box_tank_shape.h"
+#include "damping_zone.h"
 #include "density_relaxation.h"
 #include "density_summation.h"
 #include "fluid_case_options.h"

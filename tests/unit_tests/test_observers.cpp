@@ -6,6 +6,8 @@
 #include "free_surface_elevation.h"
 #include "fluid_force_on_solid.h"
 #include "fluid_particles.h"
+#include "fluid_probe.h"
+#include "contact_relation.h"
 #include "inner_relation.h"
 #include "lattice_generator.h"
 #include "level_set_shape.h"
@@ -279,4 +281,29 @@ TEST(FluidForceOnSolid, TheFloorUnderAHydrostaticColumnCarriesRhoGHTimesItsArea)
     FluidForceOnSolid on_left(left, block.water);
     EXPECT_NEAR(on_left.measure(centre).pressure_force[Dimensions - 1], 0.5 * load.pressure_force[Dimensions - 1],
                 1e-9 * expected);
+}
+
+TEST(FluidProbe, ProbingThePositionLeavesTheProbePointsWhereTheyAre)
+{
+    // At the centre of a block the lattice is symmetric: the interpolated position is the point.
+    // Near the top the fluid lies below the point: the interpolated height is lower.
+    WaterBlock block(0.4, 0.4, 0.05);
+    ObserverBody probe(block.system, "probe", nullptr, 1.3);
+    probe.particles().resize(2);
+    const Vecd centre = Vecd::Constant(0.2);
+    Vecd near_top = centre;
+    near_top[Dimensions - 1] = 0.39;
+    probe.particles().positions()[0] = centre;
+    probe.particles().positions()[1] = near_top;
+    ContactRelation probe_water(probe, {&block.water});
+    InteractionDynamics<FluidProbe<Vecd>> position(probe_water, "Position");
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        position.exec();
+        EXPECT_EQ(probe.particles().positions()[0], centre);
+        EXPECT_EQ(probe.particles().positions()[1], near_top);
+        EXPECT_LT((position.value(0) - centre).norm(), 1e-12);
+        EXPECT_LT(position.value(1)[Dimensions - 1], near_top[Dimensions - 1] - 0.01);
+    }
+    EXPECT_TRUE(probe.particles().hasVariable<Vecd>("ProbedPosition"));
 }

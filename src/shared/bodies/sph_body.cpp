@@ -8,7 +8,7 @@ namespace bodyfit
 {
 SPHBody::SPHBody(SPHSystem &system, const std::string &name, std::shared_ptr<const LevelSetShape> shape,
                  Real h_ratio)
-    : system_(system), name_(name), shape_(std::move(shape)), kernel_(h_ratio * system.referenceSpacing()),
+    : system_(system), name_(name), shape_(std::move(shape)), h_ratio_(h_ratio), kernel_(h_ratio * system.referenceSpacing()),
       cell_list_(system.domain(), kernel_.cutoffRadius())
 {
     if (!(h_ratio > 0.0) || !std::isfinite(h_ratio))

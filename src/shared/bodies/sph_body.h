@@ -43,6 +43,10 @@ class SPHBody
     bool hasShape() const { return shape_ != nullptr; }
     /** Throws InputError for a body without a shape. */
     const LevelSetShape &shape() const;
+    /** The shape as shared, so that another body can be made of the same shape; null if none. */
+    std::shared_ptr<const LevelSetShape> sharedShape() const { return shape_; }
+    /** h / dx, as the body was made with. */
+    Real smoothingRatio() const { return h_ratio_; }
     Real dx() const { return system_.referenceSpacing(); }
     const WendlandC2Kernel &kernel() const { return kernel_; }
     BaseParticles &particles() { return particles_; }
@@ -99,6 +103,7 @@ class SPHBody
     std::string name_;
     BodyRole role_ = BodyRole::Generic;
     std::shared_ptr<const LevelSetShape> shape_;
+    Real h_ratio_;
     std::shared_ptr<const Material> material_;
     WendlandC2Kernel kernel_;
     BaseParticles particles_;

@@ -2,8 +2,9 @@
 // fluid, Shepard-normalised (sum W V_j f_j / sum W V_j), so a probe near a wall or the free
 // surface, where the fluid's support is cut, still reads the value of the fluid around it rather
 // than a fraction of it. The result is the observer's variable of the same name (zero where no
-// fluid particle is within the cut-off); "ProbeWeight" holds sum W V_j, the support the fluid
-// gives the point (1 inside the fluid).
+// fluid particle is within the cut-off), but for "Position", whose interpolation is kept in
+// "ProbedPosition" so that the probe's own points stay where they are; "ProbeWeight" holds
+// sum W V_j, the support the fluid gives the point (1 inside the fluid).
 #pragma once
 
 #include "contact_relation.h"
@@ -25,7 +26,7 @@ class FluidProbe : public LocalDynamics
           fluid_volume_(observer_to_fluid.contactBody(0).particles().volumes()),
           fluid_value_(observer_to_fluid.contactBody(0).particles().template getVariable<DataType>(
               variable_name, "FluidProbe")),
-          value_(particles_.template registerVariable<DataType>(variable_name, zero())),
+          value_(particles_.template registerVariable<DataType>(resultName(variable_name), zero())),
           weight_(particles_.template registerVariable<Real>("ProbeWeight", 0.0))
     {
     }
@@ -46,6 +47,12 @@ class FluidProbe : public LocalDynamics
     const DataType &value(std::size_t i) const { return value_[i]; }
     const std::vector<DataType> &values() const { return value_; }
     Real weight(std::size_t i) const { return weight_[i]; }
+
+    /** The observer's variable that holds the probed values of `variable_name`. */
+    static std::string resultName(const std::string &variable_name)
+    {
+        return variable_name == "Position" ? "ProbedPosition" : variable_name;
+    }
 
   private:
     static DataType zero()

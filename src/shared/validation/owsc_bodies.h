@@ -5,11 +5,11 @@
 // the flap, each solid against its own surface), written once to reload files and read back.
 #pragma once
 
+#include "fitted_start.h"
 #include "level_set_shape.h"
 #include "owsc_geometry.h"
 #include "sph_body.h"
 
-#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,14 +32,6 @@ struct FlapSensor
 };
 inline const std::vector<FlapSensor> flap_sensors = {
     {"PS01", -0.046, -0.468}, {"PS03", 0.050, 0.364}, {"PS05", -0.300, 0.364}, {"PS13", 0.025, 0.052}};
-
-struct FittingSettings
-{
-    int relax_steps = 500;
-    Real perturbation = 0.25; // of dx, before relaxing
-    std::uint64_t seed = 1;
-    bool regenerate = false;  // relax again even if the reload files exist
-};
 
 class OwscBodies
 {
@@ -66,9 +58,7 @@ class OwscBodies
         return all;
     }
 
-    /** Lattice particles, or body-fitted ones from `folder`: made there first when missing or made
-     *  with other fitting settings (relaxed on bodies of their own, so that these bodies register
-     *  the same variables whether they made the files or read them). */
+    /** Lattice particles, or body-fitted ones of all four bodies from `folder` (fitOrReload). */
     void generate(InitialParticles kind, const std::string &folder, const FittingSettings &fitting);
     /** Fluid and wall state at rest. */
     void initialize();
@@ -82,7 +72,5 @@ class OwscBodies
 
   private:
     std::unique_ptr<SolidBody> flap_;
-    Real c0_, viscosity_, smoothing_ratio_;
-    int threads_;
 };
 } // namespace bodyfit::owsc

@@ -1,6 +1,6 @@
 add_executable(test_2d_hydrostatic_tank hydrostatic_tank_2d.cpp)
 target_link_libraries(test_2d_hydrostatic_tank PRIVATE bodyfit2d)
-# The settled state (--check, bounds in src/shared/validation/hydrostatic_tank_case.cpp), 2-D at H/dx = 40 for 20 s (10 s damped).
+# The settled state (--check, bounds in src/shared/validation/hydrostatic_tank_report.cpp), 2-D at H/dx = 40 for 20 s (10 s damped).
 add_test(NAME hydrostatic_tank_2d_check COMMAND test_2d_hydrostatic_tank --check --output ${CMAKE_CURRENT_BINARY_DIR}/check)
 set_tests_properties(hydrostatic_tank_2d_check PROPERTIES LABELS "case;fluid" TIMEOUT 600)
 # Another arrangement of the relaxed start (seed 3), which the limited Riemann dissipation let

@@ -1,6 +1,6 @@
 add_executable(test_3d_hydrostatic_tank hydrostatic_tank_3d.cpp)
 target_link_libraries(test_3d_hydrostatic_tank PRIVATE bodyfit3d)
-# The settled state (--check, bounds in src/shared/validation/hydrostatic_tank_case.cpp), 3-D at H/dx = 30 for 10 s (5 s damped).
+# The settled state (--check, bounds in src/shared/validation/hydrostatic_tank_report.cpp), 3-D at H/dx = 30 for 10 s (5 s damped).
 add_test(NAME hydrostatic_tank_3d_check COMMAND test_3d_hydrostatic_tank --check --threads 2 --output ${CMAKE_CURRENT_BINARY_DIR}/check)
 set_tests_properties(hydrostatic_tank_3d_check PROPERTIES LABELS "case;fluid" TIMEOUT 600)
 add_test(NAME hydrostatic_tank_3d_dry_run COMMAND test_3d_hydrostatic_tank --dry-run)
