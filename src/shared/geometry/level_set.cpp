@@ -1,4 +1,5 @@
 #include "level_set.h"
+#include "number_text.h"
 #include "bodyfit_error.h"
 #include "memory_estimate.h"
 #include "mesh_iterators.h"
@@ -20,13 +21,6 @@ constexpr Real opposing_normals = -0.17;
 constexpr Real edge_normals = 0.5;
 
 /** "%.6g": a spacing in a few characters, not std::to_string's fixed six decimals. */
-std::string shortLength(Real value)
-{
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.6g", value);
-    return text;
-}
-
 Arrayi unitOffset(int axis)
 {
     Arrayi e = Arrayi::Zero();
@@ -53,11 +47,11 @@ LevelSet::LevelSet(const Shape &shape, Real spacing, Real band_width, bool edges
     // The block index covers the whole bounding box, the space between parts far apart too: that
     // is what this needs (a sparse index of the band blocks would not).
     requireMemory(blocks.prod() * index_bytes_per_block,
-                  "the level set of '" + shape.name() + "' at spacing " + shortLength(spacing) +
+                  "the level set of '" + shape.name() + "' at spacing " + shortNumber(spacing) +
                       " (its block index: a flag per block of " + std::to_string(block_size) +
                       "^d nodes over the whole bounding box, the space between separate parts included)");
     if ((blocks * block_size >= double(std::numeric_limits<int>::max())).any())
-        throw InputError("the level set of '" + shape.name() + "' at spacing " + shortLength(spacing) +
+        throw InputError("the level set of '" + shape.name() + "' at spacing " + shortNumber(spacing) +
                          " would need more nodes along an axis than an index holds: a larger dx, or a smaller body");
     for (int d = 0; d < Dimensions; ++d)
         number_of_blocks_[d] = static_cast<int>(blocks[d]);

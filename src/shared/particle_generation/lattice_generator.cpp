@@ -1,4 +1,5 @@
 #include "lattice_generator.h"
+#include "number_text.h"
 #include "bodyfit_error.h"
 #include "memory_estimate.h"
 #include "mesh_iterators.h"
@@ -25,13 +26,6 @@ void latticeRange(const SPHBody &body, Arrayi &lower, Arrayi &upper)
 }
 
 /** "%.6g": a spacing of 1e-30 or 1e30 in a few characters, not std::to_string's 30 digits. */
-std::string shortReal(Real value)
-{
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.6g", value);
-    return text;
-}
-
 std::uint64_t splitmix64(std::uint64_t x)
 {
     x += 0x9E3779B97F4A7C15ull;
@@ -69,7 +63,7 @@ void generateLatticeParticles(SPHBody &body)
     for (const auto &slab : slab_positions)
         total += slab.size();
     if (total == 0)
-        throw InputError("body '" + body.name() + "' holds no lattice cell centre at dx = " + shortReal(dx) +
+        throw InputError("body '" + body.name() + "' holds no lattice cell centre at dx = " + shortNumber(dx) +
                          " (is dx larger than the body, or the mesh inside out?)");
 
     BaseParticles &particles = body.particles();

@@ -1,4 +1,5 @@
 #include "particle_reload.h"
+#include "number_text.h"
 #include "body_output.h"
 #include "particle_output.h"
 
@@ -7,17 +8,6 @@
 
 namespace bodyfit
 {
-namespace
-{
-std::string formatReal(Real value)
-{
-    std::ostringstream text;
-    text.precision(6);
-    text << value;
-    return text.str();
-}
-} // namespace
-
 void reloadParticles(SPHBody &body, const std::string &path)
 {
     BaseParticles read;
@@ -33,7 +23,7 @@ void reloadParticles(SPHBody &body, const std::string &path)
         if (file.body_name != body_identity.body_name)
             mismatch = "the file holds body '" + file.body_name + "'";
         else if (!(std::abs(file.dx - body_identity.dx) <= tolerance))
-            mismatch = "the file's dx is " + formatReal(file.dx) + ", the body's " + formatReal(body_identity.dx);
+            mismatch = "the file's dx is " + shortNumber(file.dx) + ", the body's " + shortNumber(body_identity.dx);
         else if (!((file.domain.lower - body_identity.domain.lower).cwiseAbs().maxCoeff() <= tolerance &&
                    (file.domain.upper - body_identity.domain.upper).cwiseAbs().maxCoeff() <= tolerance))
         {
@@ -46,7 +36,7 @@ void reloadParticles(SPHBody &body, const std::string &path)
         }
         if (!mismatch.empty())
             throw InputError(path + ": a reload file of another body, spacing or domain: " + mismatch +
-                             " (this is body '" + body.name() + "' at dx = " + formatReal(body.dx()) + ")");
+                             " (this is body '" + body.name() + "' at dx = " + shortNumber(body.dx()) + ")");
     }
     BoundingBox allowed = body.system().domain();
     if (body.hasShape())
@@ -73,9 +63,9 @@ void reloadParticles(SPHBody &body, const std::string &path)
     const auto &volumes = read.volumes();
     for (std::size_t i = 0; i < volumes.size(); ++i)
         if (!(volumes[i] > 0.01 * cell_volume && volumes[i] < 100.0 * cell_volume))
-            throw InputError(path + ": particle " + std::to_string(i) + " has the volume " + formatReal(volumes[i]) +
+            throw InputError(path + ": particle " + std::to_string(i) + " has the volume " + shortNumber(volumes[i]) +
                              ", not within a factor of 100 of dx^" + std::to_string(Dimensions) + " = " +
-                             formatReal(cell_volume) + " of body '" + body.name() + "': a corrupt file or another spacing");
+                             shortNumber(cell_volume) + " of body '" + body.name() + "': a corrupt file or another spacing");
     BaseParticles &particles = body.particles();
     particles.resize(read.size());
     particles.positions() = read.positions();

@@ -1,4 +1,5 @@
 #include "hydrostatic_tank.h"
+#include "number_text.h"
 #include "box_shape.h"
 #include "composite_shape.h"
 #include "fluid_input_checks.h"
@@ -20,13 +21,6 @@ namespace po = boost::program_options;
 
 namespace
 {
-std::string shortText(double value)
-{
-    std::ostringstream text;
-    text << value;
-    return text.str();
-}
-
 const std::map<std::string, PressureGradientNormalisation> normalisations = {
     {"none", PressureGradientNormalisation::none},
     {"lattice", PressureGradientNormalisation::lattice},
@@ -111,13 +105,13 @@ void HydrostaticTankCommandLine::checkCaseOptions()
         throw InputError("--end-time must exceed --settle >= 0, --skin and --relax-steps must be finite and >= 0");
     if (!(o.fitting.perturbation >= 0.0 && o.fitting.perturbation <= 0.5))
         throw InputError("--perturbation must lie in [0, 0.5] (of dx; more moves particles past their neighbours), got " +
-                         shortText(o.fitting.perturbation));
+                         shortNumber(o.fitting.perturbation));
     if (o.fitting.relax_steps == 0 && !values()["perturbation"].defaulted())
         throw InputError("--perturbation perturbs the lattice before the relaxation, and --relax-steps 0 starts from the "
                          "lattice itself: give --relax-steps, or leave --perturbation out");
     if (!(o.c0_factor > 0.0 && o.c0_factor <= 100.0))
         throw InputError("--c0-factor must lie in (0, 100] (c0 / sqrt(gH); above 100 the acoustic steps are far smaller "
-                         "than weak compressibility needs), got " + shortText(o.c0_factor));
+                         "than weak compressibility needs), got " + shortNumber(o.c0_factor));
     if (!normalisations.count(o.normalisation))
         throw InputError("--gradient-normalisation must be arrangement, lattice or none, not '" + o.normalisation + "'");
     if (o.fluid.check && o.fluid.end_time < o.settle + 1.5)

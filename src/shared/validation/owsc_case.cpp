@@ -1,4 +1,5 @@
 #include "owsc_case.h"
+#include "number_text.h"
 #include "fluid_run_estimate.h"
 #include "memory_estimate.h"
 #include "owsc_wave_calibration.h"
@@ -23,12 +24,6 @@ constexpr Real shortest_damping_time = 0.01; // s
 /** Waves are carried by at least this many spacings per wavelength. */
 constexpr Real fewest_spacings_per_wavelength = 20.0;
 
-std::string text(Real value)
-{
-    std::ostringstream out;
-    out << value;
-    return out.str();
-}
 } // namespace
 
 Real OwscCaseOptions::c0() const { return c0_factor * std::sqrt(OwscGeometry::g * OwscGeometry::depth); }
@@ -127,24 +122,24 @@ void OwscCommandLine::checkCaseOptions()
         throw InputError("--resolution " + std::to_string(resolution) +
                          " puts fewer than 3 particles across the flap's thickness; the flap's wall condition needs 3 (2 with --allow-thin-flap)");
     if (!(s.settle >= 0.0) || !(s.end_time > s.settle))
-        throw InputError("--end-time must exceed --settle >= 0, got --settle " + text(s.settle) + " and --end-time " + text(s.end_time));
+        throw InputError("--end-time must exceed --settle >= 0, got --settle " + shortNumber(s.settle) + " and --end-time " + shortNumber(s.end_time));
     if (o.fitting.relax_steps < 0)
         throw InputError("--relax-steps must be >= 0, got " + std::to_string(o.fitting.relax_steps));
     for (const auto &[name, value] : {std::pair<const char *, Real>{"--snapshot-interval", s.snapshot_interval},
                                       {"--restart-interval", s.restart_interval}, {"--picture-time", s.picture_time}})
         if (!(value >= 0.0) || !std::isfinite(value))
-            throw InputError(std::string(name) + " must be finite and >= 0, got " + text(value));
+            throw InputError(std::string(name) + " must be finite and >= 0, got " + shortNumber(value));
     if (!(o.c0_factor > 0.0 && o.c0_factor <= 100.0))
         throw InputError("--c0-factor must lie in (0, 100] (c0 / sqrt(g depth); above 100 the acoustic steps are far smaller "
-                         "than weak compressibility needs), got " + text(o.c0_factor));
+                         "than weak compressibility needs), got " + shortNumber(o.c0_factor));
     if (!(s.wave_height >= 0.0) || !std::isfinite(s.wave_height))
-        throw InputError("--wave-height must be finite and >= 0, got " + text(s.wave_height));
+        throw InputError("--wave-height must be finite and >= 0, got " + shortNumber(s.wave_height));
     if (!(s.period > 0.0) || !std::isfinite(s.period))
-        throw InputError("--period must be positive and finite, got " + text(s.period));
+        throw InputError("--period must be positive and finite, got " + shortNumber(s.period));
     const Real wavelength = 2.0 * M_PI / waveNumber(2.0 * M_PI / s.period, OwscGeometry::depth, OwscGeometry::g);
     if (wavelength < fewest_spacings_per_wavelength * o.dx())
-        throw InputError("--period " + text(s.period) + " s makes waves " + text(wavelength) + " m long, fewer than " +
-                         text(fewest_spacings_per_wavelength) + " spacings (dx = " + text(o.dx()) + " m): the particles cannot carry them");
+        throw InputError("--period " + shortNumber(s.period) + " s makes waves " + shortNumber(wavelength) + " m long, fewer than " +
+                         shortNumber(fewest_spacings_per_wavelength) + " spacings (dx = " + shortNumber(o.dx()) + " m): the particles cannot carry them");
     // The fluid in front of the flap must not see the fluid behind it: (resolution + 1) dx apart.
     const Real ratio = s.smoothing_ratio;
     if (!(ratio >= 1.0 && ratio <= 2.5))
@@ -154,14 +149,14 @@ void OwscCommandLine::checkCaseOptions()
                          " dx passes through a flap " + std::to_string(resolution) +
                          " particles thick to the water behind it; take a finer --resolution or a smaller ratio");
     if (!(s.flap.damping >= 0.0) || !std::isfinite(s.flap.damping))
-        throw InputError("--pto-damping must be finite and >= 0, got " + text(s.flap.damping));
+        throw InputError("--pto-damping must be finite and >= 0, got " + shortNumber(s.flap.damping));
     const HingedBodyProperties hinge = hingedFlap(s.flap); // refuses an impossible inertia
     const Real inertia_about_hinge = hinge.inertia + hinge.mass * (hinge.centre_of_mass - hinge.hinge).squaredNorm();
     if (s.flap.damping > 0.0 && inertia_about_hinge / s.flap.damping < shortest_damping_time)
-        throw InputError("--pto-damping " + text(s.flap.damping) + " N m s would stop the flap within " +
-                         text(inertia_about_hinge / s.flap.damping) + " s (its inertia about the hinge over the damping), less than " +
-                         text(shortest_damping_time) + " s: beyond any power take-off, and too stiff for the hinge; at most " +
-                         text(inertia_about_hinge / shortest_damping_time) + " N m s");
+        throw InputError("--pto-damping " + shortNumber(s.flap.damping) + " N m s would stop the flap within " +
+                         shortNumber(inertia_about_hinge / s.flap.damping) + " s (its inertia about the hinge over the damping), less than " +
+                         shortNumber(shortest_damping_time) + " s: beyond any power take-off, and too stiff for the hinge; at most " +
+                         shortNumber(inertia_about_hinge / shortest_damping_time) + " N m s");
     s.calibrated_stroke = o.stroke == "calibrated" && s.wave_height > 0.0;
     if (o.stroke != "calibrated" && o.stroke != "biesel")
     {
