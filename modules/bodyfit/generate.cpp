@@ -167,6 +167,7 @@ void writeSummaryJson(const std::string &path, const RunRecord &run)
     json.member("closed", run.repair->isClosed());
     json.member("open_edges", std::uint64_t(run.repair->open_edges));
     json.member("closed_holes", std::uint64_t(run.repair->closed_holes));
+    json.member("closed_cracks", std::uint64_t(run.repair->closed_cracks));
     json.key("open_holes").beginArray(); // the loops of open edges left, largest first
     for (const BoundaryLoop &hole : run.repair->open_holes)
     {

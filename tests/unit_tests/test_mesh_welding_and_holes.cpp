@@ -266,3 +266,53 @@ TEST(HoleClosing, ALargeOpeningIsLeftAndReportedWhereItIs)
     EXPECT_NE(report.openSurfaceDescription().find("holes around ("), std::string::npos);
     EXPECT_FALSE(report.isClosed());
 }
+
+namespace
+{
+/** A unit cube whose side face x-z at y = 0 has its bottom edge split at (0.5, 0, 0) while the
+ *  bottom face keeps it whole: a T-junction, the crack closed by a zero-area sliver if asked. */
+SurfaceMesh cubeWithTJunction(bool sliver)
+{
+    SurfaceMesh cube;
+    cube.vertices = {Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(1, 1, 0), Vec3d(0, 1, 0), Vec3d(0, 0, 1),
+                     Vec3d(1, 0, 1), Vec3d(1, 1, 1), Vec3d(0, 1, 1), Vec3d(0.5, 0, 0)};
+    cube.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 8, 5}, {8, 1, 5}, {0, 5, 4},
+                      {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+    if (sliver)
+        cube.triangles.push_back({0, 1, 8});
+    return cube;
+}
+
+void expectAClosedUnitCube(const TriangleMeshShape &shape)
+{
+    EXPECT_TRUE(shape.repairReport().isClosed());
+    EXPECT_TRUE(shape.repairReport().open_holes.empty());
+    EXPECT_NEAR(shape.signedDistance(Vecd(0.5, 0.5, 0.5)), -0.5, 1e-12);
+    EXPECT_NEAR(shape.signedDistance(Vecd(0.5, 0.1, 0.2)), -0.1, 1e-12); // beside the split edge
+    EXPECT_TRUE(shape.contains(Vecd(0.5, 0.01, 0.01)));
+    EXPECT_FALSE(shape.contains(Vecd(0.5, -0.01, 0.01)));
+}
+} // namespace
+
+TEST(HoleClosing, ACrackAtATJunctionIsClosedBySplittingTheTriangleBesideIt)
+{
+    TriangleMeshShape cube("cube", cubeWithTJunction(false));
+    const MeshRepairReport &report = cube.repairReport();
+    EXPECT_EQ(report.closed_cracks, 1u);
+    EXPECT_EQ(report.closed_holes, 0u);     // a patch of the crack would have no area ...
+    EXPECT_EQ(report.degenerate_triangles, 0u); // ... and be removed again, opening the crack
+    expectAClosedUnitCube(cube);
+}
+
+TEST(HoleClosing, ASliverOverATJunctionIsCountedOnceAndLeavesNoHole)
+{
+    SurfaceMesh mesh = cubeWithTJunction(true);
+    mesh.triangles.push_back({2, 2, 3}); // repeated corners, dropped as read
+    mesh.dropped_degenerate_triangles = 0;
+    TriangleMeshShape cube("cube", mesh);
+    const MeshRepairReport &report = cube.repairReport();
+    EXPECT_EQ(report.degenerate_triangles, 2u);
+    EXPECT_EQ(report.closed_cracks, 1u);
+    EXPECT_EQ(report.open_edges, 0u);
+    expectAClosedUnitCube(cube);
+}

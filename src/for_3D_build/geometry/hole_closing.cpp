@@ -136,6 +136,67 @@ std::vector<BoundaryLoop> findBoundaryLoops(const SurfaceMesh &mesh)
     return loops;
 }
 
+namespace
+{
+/** True when every vertex of the loop lies on the line through its two farthest-apart ones, by
+ *  the degenerate-triangle test's measure (|cross| at most 1e-12 of the squared length). */
+bool liesOnALine(const SurfaceMesh &mesh, const BoundaryLoop &loop, int &end_a, int &end_b)
+{
+    Real farthest = -1.0;
+    for (int u : loop.vertices)
+        for (int v : loop.vertices)
+            if (const Real d = (mesh.vertices[u] - mesh.vertices[v]).squaredNorm(); d > farthest)
+                farthest = d, end_a = u, end_b = v;
+    if (!(farthest > 0.0))
+        return false;
+    const Vec3d &a = mesh.vertices[end_a], along = mesh.vertices[end_b] - a;
+    for (int v : loop.vertices)
+        if (!((mesh.vertices[v] - a).cross(along).norm() <= 1e-12 * farthest))
+            return false;
+    return true;
+}
+
+/** Closes a crack: the loop runs the line's whole length as one open edge a-b of a triangle T on
+ *  one side, and through the vertices between on the other; T becomes a fan from its third corner
+ *  over those vertices, in order along the edge. False (nothing changed) for a crack of another
+ *  shape: vertices between on both sides, or out of order along the line. */
+bool closeCrack(SurfaceMesh &mesh, const BoundaryLoop &loop, int end_a, int end_b,
+                const std::unordered_map<std::uint64_t, int> &triangle_on_open_edge)
+{
+    const std::size_t n = loop.vertices.size();
+    std::size_t k = 0; // loop edge k -> k + 1 is a-b
+    while (k < n && edgeKey(loop.vertices[k], loop.vertices[(k + 1) % n]) != edgeKey(end_a, end_b))
+        ++k;
+    const auto found = triangle_on_open_edge.find(edgeKey(end_a, end_b));
+    if (k == n || found == triangle_on_open_edge.end())
+        return false;
+    const int t = found->second;
+    auto triangle = mesh.triangles[t];
+    int corner = 0; // T runs the edge from triangle[corner] to triangle[corner + 1]
+    while (corner < 3 && edgeKey(triangle[corner], triangle[(corner + 1) % 3]) != edgeKey(end_a, end_b))
+        ++corner;
+    if (corner == 3)
+        return false;
+    const int from = triangle[corner], to = triangle[(corner + 1) % 3], apex = triangle[(corner + 2) % 3];
+    // The loop's other way from `from` to `to`: the vertices on the edge, in order.
+    std::vector<int> chain;
+    const std::size_t start = loop.vertices[k] == from ? k : (k + 1) % n;
+    const int step = loop.vertices[k] == from ? -1 : 1; // away from the edge a-b
+    for (std::size_t m = 0, at = start; m < n; ++m, at = (at + n + step) % n)
+        chain.push_back(loop.vertices[at]);
+    if (chain.back() != to)
+        return false;
+    const Vec3d &origin = mesh.vertices[from], along = mesh.vertices[to] - origin;
+    for (std::size_t m = 1; m < chain.size(); ++m)
+        if (!((mesh.vertices[chain[m]] - origin).dot(along) > (mesh.vertices[chain[m - 1]] - origin).dot(along)))
+            return false;
+    mesh.triangles[t] = {chain[0], chain[1], apex};
+    for (std::size_t m = 1; m + 1 < chain.size(); ++m)
+        mesh.triangles.push_back({chain[m], chain[m + 1], apex});
+    return true;
+}
+} // namespace
+
 HoleClosing closeSmallHoles(SurfaceMesh &mesh, Real relative_perimeter)
 {
     HoleClosing closing;
@@ -145,14 +206,17 @@ HoleClosing closeSmallHoles(SurfaceMesh &mesh, Real relative_perimeter)
     const std::vector<Real> diagonal = partDiagonals(mesh);
     std::unordered_map<std::uint64_t, int> runs_from; // open edge -> the vertex its triangle runs it from
     std::unordered_map<std::uint64_t, Vec3d> normal_beside; // open edge -> unit normal of its triangle
+    std::unordered_map<std::uint64_t, int> triangle_on_open_edge;
     for (const auto &[a, b] : openEdges(mesh))
         runs_from[edgeKey(a, b)] = a;
-    for (const auto &tri : mesh.triangles)
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k)
         {
+            const auto &tri = mesh.triangles[t];
             const auto key = edgeKey(tri[k], tri[(k + 1) % 3]);
             if (runs_from.count(key))
             {
+                triangle_on_open_edge[key] = static_cast<int>(t);
                 const Vec3d &p = mesh.vertices[tri[0]], &q = mesh.vertices[tri[1]], &r = mesh.vertices[tri[2]];
                 const Vec3d n = (q - p).cross(r - p);
                 normal_beside[key] = n.norm() > 0.0 ? Vec3d(n.normalized()) : Vec3d(Vec3d::Zero());
@@ -160,6 +224,14 @@ HoleClosing closeSmallHoles(SurfaceMesh &mesh, Real relative_perimeter)
         }
     for (const BoundaryLoop &loop : loops)
     {
+        if (int end_a = -1, end_b = -1; liesOnALine(mesh, loop, end_a, end_b))
+        {
+            if (closeCrack(mesh, loop, end_a, end_b, triangle_on_open_edge))
+                ++closing.cracks_closed;
+            else
+                closing.holes_left.push_back(loop);
+            continue;
+        }
         if (!(loop.perimeter <= relative_perimeter * diagonal[loop.vertices.front()]))
         {
             closing.holes_left.push_back(loop);

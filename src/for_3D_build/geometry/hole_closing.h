@@ -35,10 +35,14 @@ struct HoleClosing
 {
     std::size_t holes_closed = 0;
     std::size_t edges_closed = 0;           // open edges the patches closed
-    std::vector<BoundaryLoop> holes_left;   // too large to close
+    std::size_t cracks_closed = 0;          // loops of zero area: a triangle split at the vertices on its edge
+    std::vector<BoundaryLoop> holes_left;   // too large to close, or a crack of another shape
 };
 
-/** Patches every boundary loop whose perimeter is at most relative_perimeter times the
+/** Closes every crack: a loop whose vertices lie on one line (a T-junction, where one side of an
+ *  edge has vertices on it that the other side lacks, as a removed sliver leaves it), by splitting
+ *  the triangle on the edge's side at those vertices; a patch there would have no area.
+ *  Patches every other boundary loop whose perimeter is at most relative_perimeter times the
  *  bounding-box diagonal of its connected part: a triangle for a loop of three, otherwise a fan
  *  around a new vertex, each patch triangle turned to run its open edge against the triangle
  *  beside it. The new vertex is the loop's centre raised along the patch's normal by what the

@@ -76,6 +76,7 @@ std::vector<std::string> MeshRepairReport::warnings() const
         lines.push_back(std::to_string(closed_holes) + " small holes closed (" + std::to_string(closed_hole_edges) +
                         " open edges patched)");
     add(degenerate_triangles, "degenerate triangles removed");
+    add(closed_cracks, "cracks closed (T-junctions: a triangle split at the vertices lying on its edge)");
     add(duplicate_triangles, "duplicate triangles removed");
     add(reoriented_triangles, "triangles turned over (against their neighbours, or a shell inside out)");
     if (open_edges > 0)
@@ -108,35 +109,51 @@ std::string MeshRepairReport::openSurfaceDescription() const
     return text.str();
 }
 
+namespace
+{
+/** Removes the triangles with repeated corners or an area negligible against their edges;
+ *  returns how many. */
+std::size_t dropDegenerateTriangles(SurfaceMesh &mesh)
+{
+    std::size_t kept = 0;
+    for (const Triangle &tri : mesh.triangles)
+    {
+        const Vec3d &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
+        const Real longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] || !((b - a).cross(c - a).norm() > 1e-12 * longest))
+            continue;
+        mesh.triangles[kept++] = tri;
+    }
+    const std::size_t dropped = mesh.triangles.size() - kept;
+    mesh.triangles.resize(kept);
+    return dropped;
+}
+} // namespace
+
 std::vector<MeshSolid> repairSurfaceMesh(const SurfaceMesh &given, MeshRepairReport &report)
 {
     report = MeshRepairReport();
     SurfaceMesh input = given;
     report.welded_vertices = weldNearbyVertices(input);
+    // Degenerate triangles go before holes are looked for: a zero-area sliver removed leaves a
+    // crack, which hole closing then closes by splitting the triangle beside it.
+    report.degenerate_triangles = input.dropped_degenerate_triangles + dropDegenerateTriangles(input);
     {
         const HoleClosing closing = closeSmallHoles(input);
         report.closed_holes = closing.holes_closed;
+        report.closed_cracks = closing.cracks_closed;
         report.closed_hole_edges = closing.edges_closed;
         report.open_holes = closing.holes_left;
         // Largest first: the user looks there.
         std::sort(report.open_holes.begin(), report.open_holes.end(),
                   [](const BoundaryLoop &a, const BoundaryLoop &b) { return a.perimeter > b.perimeter; });
     }
-    report.degenerate_triangles = input.dropped_degenerate_triangles;
     SurfaceMesh mesh;
     mesh.vertices = input.vertices;
 
-    // Degenerate triangles: repeated corners or an area negligible against their edges.
     std::vector<std::pair<Triangle, int>> corners; // sorted corners, triangle: duplicates sort together
     for (const Triangle &tri : input.triangles)
     {
-        const Vec3d &a = input.vertices[tri[0]], &b = input.vertices[tri[1]], &c = input.vertices[tri[2]];
-        const Real longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] || !((b - a).cross(c - a).norm() > 1e-12 * longest))
-        {
-            ++report.degenerate_triangles;
-            continue;
-        }
         Triangle key = tri;
         std::sort(key.begin(), key.end());
         corners.emplace_back(key, static_cast<int>(corners.size()));

@@ -18,6 +18,7 @@ struct MeshRepairReport
     std::size_t welded_vertices = 0;      // within rounding of another vertex: merged into it
     std::size_t closed_holes = 0;         // small loops of open edges: patched
     std::size_t closed_hole_edges = 0;    // the open edges those patches closed
+    std::size_t closed_cracks = 0;        // zero-area loops (T-junctions): closed by splitting a triangle
     std::size_t degenerate_triangles = 0; // zero area or repeated corners: removed
     std::size_t duplicate_triangles = 0;  // same corners as another triangle: removed
     std::size_t reoriented_triangles = 0; // turned over: against their neighbours, or a shell inside out
