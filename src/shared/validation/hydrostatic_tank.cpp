@@ -138,9 +138,9 @@ HydrostaticTank::HydrostaticTank(const HydrostaticTankSetup &s, const Hydrostati
                          "kernel reaches (" + std::to_string(2.0 * water.kernel().cutoffRadius()) + " m) that keep the "
                          "bottom's probes from its side walls; take a finer --resolution");
     points.insert(points.end(), grid.begin(), grid.end());
-    // Read where the kernel's support lies wholly in the water, a kernel's reach above the bottom,
-    // and carried down to it by the interpolated height (HydrostaticTankRecord): the first rows
-    // by the wall carry the wall's boundary error, not the fluid's state.
+    // Read a kernel's reach above the bottom, where the probe's support lies wholly in the water,
+    // and carried down to it by the interpolated height (HydrostaticTankRecord); on the bottom
+    // itself the support is cut by the wall.
     for (Vecd &point : points)
         point[Dimensions - 1] = water.kernel().cutoffRadius();
     probes.particles().resize(points.size());

@@ -28,6 +28,8 @@ struct HydrostaticTankSetup
     // --check's bound on the RMS speed over sqrt(gH) with the unlimited dissipation: the
     // aim of 1e-3 where the case's default resolution meets it, more where it does not.
     double rms_bound;
+    // --check's bound on the bottom pressure's error (fraction of rho0 g H), likewise.
+    double pressure_bound;
 };
 
 struct HydrostaticTankOptions

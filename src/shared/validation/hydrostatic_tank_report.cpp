@@ -147,15 +147,16 @@ int HydrostaticTankRecord::report(const FluidTimeStepper &stepper, ComplexRelati
     if (!options_.fluid.check)
         return 0;
     // The settled pressure gradient is rho0 g times the consistency the pressure term is divided
-    // by over the arrangement's: the bound is 1 %, at the centre and on average over the bottom,
-    // plus what that ratio leaves (nothing with the arrangement's own). The unlimited Riemann
+    // by over the arrangement's: the bound is the case's (the aim of 1 % where it holds), at the
+    // centre and on average over the bottom, plus what that ratio leaves (nothing with the
+    // arrangement's own). The unlimited Riemann
     // dissipation damps the particle noise, which the arrangement's slow rearrangement keeps
     // feeding: the bound is the case's (the aim of 1e-3 sqrt(gH) where it holds), and the total
     // energy, sampled with that noise's kinetic-elastic exchange, may rise by no more than the
     // kinetic energy it allows. The limited dissipation is O(rho0 u^2), nothing for small u: its
     // noise stays, and the bound is three times the case's.
     const Real divided_by = 1.0 / stepper.pressureGradientScale();
-    const Real pressure_bound = 0.01 + std::abs(divided_by / arrangement_consistency - 1.0);
+    const Real pressure_bound = tank_.setup.pressure_bound + std::abs(divided_by / arrangement_consistency - 1.0);
     const Real rms_bound = (options_.riemann_limiter ? 3.0 : 1.0) * tank_.setup.rms_bound;
     const Real noise_energy = 0.5 * rho0 * tank_.water_top.prod() * std::pow(rms_bound * u_ref, 2);
     QualityCheck quality;

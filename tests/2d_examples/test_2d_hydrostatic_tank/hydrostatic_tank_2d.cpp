@@ -10,7 +10,7 @@ using namespace bodyfit;
 int main(int argc, char *argv[])
 try
 {
-    const HydrostaticTankSetup setup{"hydrostatic_tank_2d", Vecd(1.0, 1.2), /*H/dx*/ 40, /*s*/ 20.0, /*RMS bound*/ 1e-3};
+    const HydrostaticTankSetup setup{"hydrostatic_tank_2d", Vecd(1.0, 1.2), /*H/dx*/ 40, /*s*/ 20.0, /*RMS bound*/ 1e-3, /*pressure bound*/ 0.01};
     HydrostaticTankCommandLine command_line(setup);
     if (!command_line.parse(argc, argv))
         return 0;

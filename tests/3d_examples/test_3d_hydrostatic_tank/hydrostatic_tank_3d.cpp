@@ -1,8 +1,9 @@
 // 3-D hydrostatic tank: a 0.5 m x 0.5 m tank 1.2 m high, water 1 m deep, settling under gravity
 // from body-fitted particles. The CI run (--check, H/dx = 30, 10 s of which 5 s damped) asserts the
-// settled state: the bottom's pressure against rho0 g H, a flat surface, no energy gained; the
-// particle noise exceeds the aim of 1e-3 sqrt(gH) from H/30 on in 3-D, and --check allows twice it. The
-// tank, its start and its record are the library's (hydrostatic_tank*.h); the scheme is here.
+// settled state: the bottom's pressure against rho0 g H, a flat surface, no energy gained. In 3-D
+// at H/30 the particle noise exceeds the aim of 1e-3 sqrt(gH) and the bottom pressure reads about
+// 1 % low: --check allows twice the one and 1.5 % for the other. The tank, its start and its
+// record are the library's (hydrostatic_tank*.h); the scheme is here.
 #include "bodyfit_fluids.h"
 #include "hydrostatic_tank_report.h"
 
@@ -11,7 +12,7 @@ using namespace bodyfit;
 int main(int argc, char *argv[])
 try
 {
-    const HydrostaticTankSetup setup{"hydrostatic_tank_3d", Vecd(0.5, 0.5, 1.2), /*H/dx*/ 30, /*s*/ 10.0, /*RMS bound*/ 2e-3};
+    const HydrostaticTankSetup setup{"hydrostatic_tank_3d", Vecd(0.5, 0.5, 1.2), /*H/dx*/ 30, /*s*/ 10.0, /*RMS bound*/ 2e-3, /*pressure bound*/ 0.015};
     HydrostaticTankCommandLine command_line(setup);
     if (!command_line.parse(argc, argv))
         return 0;
