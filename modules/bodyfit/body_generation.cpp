@@ -193,6 +193,7 @@ GenerationPlan planGeneration(const GenerateOptions &options)
     if (!plan.domain.lower.allFinite() || !plan.domain.upper.allFinite())
         throw InputError("--dx " + formatG(dx) + " is too large: the domain (the mesh's box grown by 4 dx) is not finite");
     plan.estimate = estimateRun(plan.mesh_facts, dx, plan.options.refinement);
+    plan.estimate.mesh_bytes = static_cast<double>(peakResidentMemoryBytes());
     plan.body_name = stemOf(options.mesh);
     return plan;
 }
@@ -205,7 +206,7 @@ void requirePlannedMemory(const GenerationPlan &plan)
          << " and their level set (particles " << formatBytes(plan.estimate.particle_bytes) << ", level set "
          << formatBytes(plan.estimate.level_set_bytes)
          << ": its block index covers the whole bounding box, the space between separate parts included)";
-    requireMemory(plan.estimate.peakBytes(), what.str());
+    requireMemory(plan.estimate.runBytes(), what.str()); // the mesh is already held: available memory excludes it
 }
 
 GeneratedBody generateBody(const GenerateOptions &given, GenerationObserver &observer)

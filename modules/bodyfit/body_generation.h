@@ -35,7 +35,10 @@ struct RunEstimate
     double lattice_cells = 0.0;      // cells in the mesh's bounding box: the most particles there can be
     double particle_bytes = 0.0;     // expected particles * estimated_bytes_per_particle
     double level_set_bytes = 0.0;
-    double peakBytes() const { return particle_bytes + level_set_bytes; }
+    double mesh_bytes = 0.0;         // measured: the process's peak while reading and checking the mesh
+    /** What the run allocates after the mesh is read: what must fit in the memory left. */
+    double runBytes() const { return particle_bytes + level_set_bytes; }
+    double peakBytes() const { return mesh_bytes + runBytes(); }
 };
 
 RunEstimate estimateRun(const MeshFacts &mesh, double dx, int refinement);

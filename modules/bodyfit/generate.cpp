@@ -98,9 +98,9 @@ void printDryRun(std::ostream &out, const GenerateOptions &options, const MeshFa
     line(out, "level-set spacing", formatG(options.dx / options.refinement) + "  (dx / " +
                                        std::to_string(options.refinement) + ")");
     line(out, "estimated peak memory",
-         formatBytes(estimate.peakBytes()) + "  (particles " + formatBytes(estimate.particle_bytes) + " at " +
-             formatG(estimated_bytes_per_particle) + " B each, level set " + formatBytes(estimate.level_set_bytes) + ")");
-    line(out, "memory in use (mesh read)", formatBytes(peakResidentMemoryBytes()));
+         formatBytes(estimate.peakBytes()) + "  (the mesh as read " + formatBytes(estimate.mesh_bytes) + ", particles " +
+             formatBytes(estimate.particle_bytes) + " at " + formatG(estimated_bytes_per_particle) + " B each, level set " +
+             formatBytes(estimate.level_set_bytes) + ")");
     line(out, "memory available", formatBytes(availableMemoryBytes()));
     line(out, "relaxation steps", options.tolerance > 0.0
                                       ? "until the interior residual < " + formatG(options.tolerance) + ", at most " +
