@@ -427,6 +427,39 @@ TEST_F(ParticleH5PartTest, BadFilesGiveInputErrorsNamingThem)
     expectReadError(path("nan.h5part"), "particle 17 has a NaN position y");
 }
 
+TEST_F(ParticleH5PartTest, ABitFlippedInTheDataIsRefusedByItsChecksum)
+{
+    Sample s;
+    fillSample(s, 50);
+    const std::string good = path("good.h5part");
+    writeParticlesH5Part(good, s.particles);
+    const std::string data = readWholeFile(good);
+    // The bytes of particle 20's volume, as float64 in the file: flip one bit of them.
+    const double volume = s.particles.volumes()[20];
+    const std::string bytes(reinterpret_cast<const char *>(&volume), sizeof(volume));
+    const std::size_t at = data.find(bytes);
+    ASSERT_NE(at, std::string::npos);
+    ASSERT_EQ(data.find(bytes, at + 1), std::string::npos); // the only copy: it is the dataset's
+    std::string flipped = data;
+    flipped[at + 3] = static_cast<char>(flipped[at + 3] ^ 0x10);
+    writeWholeFile(path("flipped.h5part"), flipped);
+    expectReadError(path("flipped.h5part"), "checksum");
+    // Every dataset is chunked with Fletcher-32: HDF5 checks it on every read, ParaView's and
+    // h5py's included.
+    Hdf5File h5(good);
+    const hid_t dataset = H5Dopen2(h5.id(), "Step#0/Volume", H5P_DEFAULT);
+    ASSERT_GE(dataset, 0);
+    const hid_t properties = H5Dget_create_plist(dataset);
+    EXPECT_EQ(H5Pget_layout(properties), H5D_CHUNKED);
+    ASSERT_EQ(H5Pget_nfilters(properties), 1);
+    unsigned flags = 0, config = 0;
+    std::size_t values = 0;
+    char name[64];
+    EXPECT_EQ(H5Pget_filter2(properties, 0, &flags, &values, nullptr, sizeof(name), name, &config), H5Z_FILTER_FLETCHER32);
+    H5Pclose(properties);
+    H5Dclose(dataset);
+}
+
 namespace
 {
 // Writing `file` throws InputError naming it, with nothing on stderr.

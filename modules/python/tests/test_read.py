@@ -92,6 +92,14 @@ def test_h5part_file_datasets_become_keys(cli, sphere, tmp_path):
     broken.write_bytes(b"not hdf5")
     with pytest.raises(bodyfit.InputError, match="broken.h5part"):
         bodyfit.read(broken)
+    # One bit flipped in a particle's x: the dataset's checksum refuses it.
+    content = (tmp_path / "particles.h5part").read_bytes()
+    at = content.find(np.float64(data["x"][3]).tobytes())
+    assert at >= 0
+    flipped = tmp_path / "flipped.h5part"
+    flipped.write_bytes(content[:at + 2] + bytes([content[at + 2] ^ 0x04]) + content[at + 3:])
+    with pytest.raises(bodyfit.InputError, match="checksum"):
+        bodyfit.read(flipped)
 
 
 def test_a_path_with_a_nul_character_is_refused(tmp_path):

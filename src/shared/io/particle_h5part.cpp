@@ -5,6 +5,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +29,7 @@ static_assert(sizeof(int) == 4, "int variables are written as int32");
 constexpr const char *kAxisNames[] = {"x", "y", "z"};
 constexpr char kOrigin[] = "bodyfit";
 constexpr unsigned kMaxCompactLinks = 65535; // HDF5's largest
+constexpr hsize_t chunk_values = hsize_t(1) << 20; // 8 MB of float64: one chunk for most bodies
 
 std::string stepGroupName(std::size_t step) { return "Step#" + std::to_string(step); }
 
@@ -221,7 +223,9 @@ class H5PartWriter
         check(attribute && H5Awrite(attribute.get(), H5T_NATIVE_DOUBLE, &value) >= 0 && attribute.close(), doing);
     }
 
-    // A contiguous 1-D dataset of `count` values stored as file_type, read from memory_type.
+    // A 1-D dataset of `count` values stored as file_type, read from memory_type: in chunks, each
+    // with HDF5's Fletcher-32 checksum, so that a reader (HDF5 itself: ours, ParaView's, h5py)
+    // refuses data changed after it was written. No particles: contiguous (a chunk is not empty).
     void writeDataset(hid_t group, const std::string &name, hid_t file_type, hid_t memory_type, const void *values,
                       std::size_t count) const
     {
@@ -229,7 +233,14 @@ class H5PartWriter
         const hsize_t dims[1] = {static_cast<hsize_t>(count)};
         Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
         check(static_cast<bool>(space), doing);
-        Handle dataset(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+        Handle creation(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        check(static_cast<bool>(creation), doing);
+        if (count > 0)
+        {
+            const hsize_t chunk[1] = {std::min<hsize_t>(dims[0], chunk_values)};
+            check(H5Pset_chunk(creation.get(), 1, chunk) >= 0 && H5Pset_fletcher32(creation.get()) >= 0, doing);
+        }
+        Handle dataset(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, creation.get(), H5P_DEFAULT),
                        H5Dclose);
         check(static_cast<bool>(dataset), doing);
         // Nothing to transfer for no particles (and HDF5 refuses a null buffer).
@@ -326,8 +337,8 @@ herr_t collectHardLink(hid_t, const char *name, const H5L_info_t *info, void *na
 }
 
 // Data stored in the file itself (contiguous or compact layout) cannot be larger than the file:
-// a length beyond that is a corrupt or truncated file. Chunked data may be compressed, so only
-// the memory check bounds it.
+// a length beyond that is a corrupt or truncated file. Chunks may be compressed, or never
+// written (read as the fill value), so only the memory check bounds chunked data.
 void checkDeclaredSize(hid_t dataset, hid_t type, hsize_t count, std::uintmax_t file_bytes, const std::string &what,
                        const std::string &dataset_path)
 {
@@ -362,7 +373,8 @@ void readValues(hid_t dataset, hid_t memory_type, std::size_t count, std::vector
                          " values, more than fit in memory (corrupt file?)");
     }
     if (count > 0 && H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-        throw InputError(what + ": cannot read dataset '" + dataset_path + "' (truncated or corrupt file?)" +
+        throw InputError(what + ": cannot read dataset '" + dataset_path +
+                         "' (truncated or corrupt file, or changed after it was written: its checksum fails?)" +
                          hdf5Detail());
 }
 } // namespace

@@ -22,7 +22,8 @@ namespace bodyfit
  *    /Step#0/<name>_x, <name>_y, <name>_z   every Vecd variable (except Position) that
  *                       particles.isOutput names, z components 0 in 2-D as in the VTP and CSV files
  *    /Step#0/<name>     every int variable that particles.isOutput names, as 1-D int32
- *  in that order, each kind in registration order; the group tracks creation order, so h5py and
+ *  in that order, each kind in registration order; each dataset in chunks with HDF5's Fletcher-32
+ *  checksum, so that every HDF5 reader refuses data changed after it was written; the group tracks creation order, so h5py and
  *  readH5PartStep list the datasets in it. A '/' in a variable name (HDF5's path separator) is
  *  written as '_', with a numeric suffix where two names would clash. Throws InputError naming the
  *  file if it cannot be written; no partial file is left. */
