@@ -252,14 +252,21 @@ Real TriangleTree::closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &
     max_distance = std::min(max_distance, (p - root.lower).cwiseAbs().cwiseMax((p - root.upper).cwiseAbs()).norm());
     Real best_squared = max_distance * max_distance;
 
-    int stack[128];
+    // Each entry keeps its box's distance, measured when it was pushed, for the test on popping.
+    struct Pending
+    {
+        int node;
+        Real squared;
+    };
+    Pending stack[128];
     int top = 0;
-    stack[top++] = 0;
+    stack[top++] = {0, squaredDistanceToBox(p, root)};
     while (top > 0)
     {
-        const Node &node = nodes_[stack[--top]];
-        if (squaredDistanceToBox(p, node) >= best_squared)
+        const Pending pending = stack[--top];
+        if (pending.squared >= best_squared)
             continue;
+        const Node &node = nodes_[pending.node];
         if (node.count > 0)
         {
             for (int k = node.first; k < node.first + node.count; ++k)
@@ -283,13 +290,13 @@ Real TriangleTree::closestPointWithin(const Vec3d &p, Real max_distance, Vec3d &
         const Real dl = squaredDistanceToBox(p, nodes_[left]), dr = squaredDistanceToBox(p, nodes_[right]);
         if (dl <= dr)
         {
-            stack[top++] = right;
-            stack[top++] = left;
+            stack[top++] = {right, dr};
+            stack[top++] = {left, dl};
         }
         else
         {
-            stack[top++] = left;
-            stack[top++] = right;
+            stack[top++] = {left, dl};
+            stack[top++] = {right, dr};
         }
     }
     return std::sqrt(best_squared);
