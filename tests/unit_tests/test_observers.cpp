@@ -306,4 +306,10 @@ TEST(FluidProbe, ProbingThePositionLeavesTheProbePointsWhereTheyAre)
         EXPECT_LT(position.value(1)[Dimensions - 1], near_top[Dimensions - 1] - 0.01);
     }
     EXPECT_TRUE(probe.particles().hasVariable<Vecd>("ProbedPosition"));
+    // Likewise the volume: the probe's own stays.
+    probe.particles().volumes()[0] = 0.5;
+    InteractionDynamics<FluidProbe<Real>> volume(probe_water, "Volume");
+    volume.exec();
+    EXPECT_EQ(probe.particles().volumes()[0], 0.5);
+    EXPECT_NEAR(volume.value(0), std::pow(0.05, Dimensions), 1e-15);
 }

@@ -2,8 +2,9 @@
 // fluid, Shepard-normalised (sum W V_j f_j / sum W V_j), so a probe near a wall or the free
 // surface, where the fluid's support is cut, still reads the value of the fluid around it rather
 // than a fraction of it. The result is the observer's variable of the same name (zero where no
-// fluid particle is within the cut-off), but for "Position", whose interpolation is kept in
-// "ProbedPosition" so that the probe's own points stay where they are; "ProbeWeight" holds
+// fluid particle is within the cut-off), but for "Position" and "Volume", the observer's own,
+// whose interpolations are kept in "ProbedPosition" and "ProbedVolume" so that the probe's
+// points and volumes stay as they are; "ProbeWeight" holds
 // sum W V_j, the support the fluid gives the point (1 inside the fluid).
 #pragma once
 
@@ -51,7 +52,7 @@ class FluidProbe : public LocalDynamics
     /** The observer's variable that holds the probed values of `variable_name`. */
     static std::string resultName(const std::string &variable_name)
     {
-        return variable_name == "Position" ? "ProbedPosition" : variable_name;
+        return variable_name == "Position" || variable_name == "Volume" ? "Probed" + variable_name : variable_name;
     }
 
   private:
