@@ -1,8 +1,9 @@
-// What the file-format tests share: a fresh folder per test, whole-file reads and writes, and the
-// bits of a double, for bit-for-bit comparisons.
+// What the file-format tests share: a fresh folder per test, whole-file reads and writes, the
+// bits of a double, for bit-for-bit comparisons, and the message of an InputError.
 #pragma once
 
 #include "base_data_type.h"
+#include "bodyfit_error.h"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <utility>
@@ -21,6 +23,20 @@ inline std::uint64_t bitsOf(bodyfit::Real value)
     std::uint64_t bits;
     std::memcpy(&bits, &value, sizeof(bits));
     return bits;
+}
+
+/** The message of the InputError that f throws; empty if it throws none. */
+inline std::string inputErrorText(const std::function<void()> &f)
+{
+    try
+    {
+        f();
+    }
+    catch (const bodyfit::InputError &error)
+    {
+        return error.what();
+    }
+    return "";
 }
 
 inline std::string readWholeFile(const std::string &path)

@@ -7,6 +7,7 @@
 #include "fitted_start.h"
 #include "lattice_generator.h"
 #include "particle_output.h"
+#include "test_files.h"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +15,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 
 using namespace bodyfit;
+using bodyfit_test::inputErrorText;
 
 namespace
 {
@@ -49,19 +50,6 @@ std::string folderFor(const std::string &name)
     const std::string folder = std::string(BODYFIT_TEST_DATA_DIR) + "/fitted_start_" + name;
     std::filesystem::remove_all(folder);
     return folder;
-}
-
-std::string inputErrorText(const std::function<void()> &f)
-{
-    try
-    {
-        f();
-    }
-    catch (const InputError &error)
-    {
-        return error.what();
-    }
-    return "";
 }
 
 FittingSettings fewSteps()

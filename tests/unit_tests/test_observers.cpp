@@ -32,6 +32,9 @@ using namespace bodyfit;
 #ifndef BODYFIT_TEST_DATA_DIR // the 2-D unit-test program, which runs in its build folder
 #define BODYFIT_TEST_DATA_DIR "unit_test_data"
 #endif
+#include "test_files.h" // after the data folder is known
+
+using bodyfit_test::inputErrorText;
 
 namespace
 {
@@ -57,19 +60,6 @@ std::size_t occurrences(const std::string &text, const std::string &word)
     for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1))
         ++count;
     return count;
-}
-
-std::string inputErrorText(const std::function<void()> &f)
-{
-    try
-    {
-        f();
-    }
-    catch (const InputError &error)
-    {
-        return error.what();
-    }
-    return "";
 }
 
 std::shared_ptr<LevelSetShape> box(const Vecd &lower, const Vecd &upper, Real dx)

@@ -138,15 +138,25 @@ std::vector<BoundaryLoop> findBoundaryLoops(const SurfaceMesh &mesh)
 
 namespace
 {
-/** True when every vertex of the loop lies on the line through its two farthest-apart ones, by
- *  the degenerate-triangle test's measure (|cross| at most 1e-12 of the squared length). */
+/** The loop's vertex farthest from `from`. */
+int farthestFrom(const SurfaceMesh &mesh, const BoundaryLoop &loop, int from)
+{
+    int farthest = from;
+    Real largest = -1.0;
+    for (int v : loop.vertices)
+        if (const Real d = (mesh.vertices[v] - mesh.vertices[from]).squaredNorm(); d > largest)
+            largest = d, farthest = v;
+    return farthest;
+}
+
+/** True when every vertex of the loop lies on the line through its two ends, by the
+ *  degenerate-triangle test's measure (|cross| at most 1e-12 of the squared length). On a line
+ *  the vertex farthest from any vertex is one end, and the vertex farthest from it the other. */
 bool liesOnALine(const SurfaceMesh &mesh, const BoundaryLoop &loop, int &end_a, int &end_b)
 {
-    Real farthest = -1.0;
-    for (int u : loop.vertices)
-        for (int v : loop.vertices)
-            if (const Real d = (mesh.vertices[u] - mesh.vertices[v]).squaredNorm(); d > farthest)
-                farthest = d, end_a = u, end_b = v;
+    end_a = farthestFrom(mesh, loop, loop.vertices.front());
+    end_b = farthestFrom(mesh, loop, end_a);
+    const Real farthest = (mesh.vertices[end_b] - mesh.vertices[end_a]).squaredNorm();
     if (!(farthest > 0.0))
         return false;
     const Vec3d &a = mesh.vertices[end_a], along = mesh.vertices[end_b] - a;

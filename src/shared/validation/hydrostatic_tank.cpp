@@ -60,16 +60,6 @@ Vecd waterTop(const Vecd &tank_size)
 }
 } // namespace
 
-FluidTimeStepperOptions HydrostaticTankOptions::stepperOptions() const
-{
-    FluidTimeStepperOptions options;
-    options.gravity = -HydrostaticTank::g * Vecd::Unit(Dimensions - 1);
-    options.reference_speed = std::sqrt(HydrostaticTank::g * HydrostaticTank::depth);
-    options.gradient_normalisation = normalisations.at(normalisation);
-    options.riemann_limiter = riemann_limiter;
-    return options;
-}
-
 HydrostaticTankCommandLine::HydrostaticTankCommandLine(const HydrostaticTankSetup &setup)
     : FluidCaseCommandLine("Hydrostatic tank: water 1 m deep settling under gravity (H/dx = --resolution).",
                            setup.resolution, "output/" + setup.name, setup.end_time, "s", 0.5)
@@ -126,7 +116,6 @@ HydrostaticTank::HydrostaticTank(const HydrostaticTankSetup &s, const Hydrostati
       walls(system, "Walls", tankWalls(s.tank_size, dx), smoothing_ratio), probes(system, "BottomProbe", nullptr, smoothing_ratio)
 {
     system.setThreads(options.run.threads);
-    system.setOutputFolder(options.run.output);
     water.setMaterial(std::make_shared<WeaklyCompressibleFluid>("water", rho0, options.c0_factor * speedScale(), viscosity));
     walls.setMaterial(std::make_shared<RigidSolid>("wall", rho0));
     generateLatticeParticles(water);
@@ -147,7 +136,7 @@ HydrostaticTank::HydrostaticTank(const HydrostaticTankSetup &s, const Hydrostati
     std::copy(points.begin(), points.end(), probes.particles().positions().begin());
 }
 
-FluidRunEstimate HydrostaticTank::printEstimate(const HydrostaticTankOptions &options) const
+void HydrostaticTank::printEstimate(const HydrostaticTankOptions &options) const
 {
     const Real c0 = options.c0_factor * speedScale();
     const FluidRunEstimate estimate(water.particles().size() + walls.particles().size(), options.fluid.end_time, c0,
@@ -157,12 +146,12 @@ FluidRunEstimate HydrostaticTank::printEstimate(const HydrostaticTankOptions &op
               << std::llround(estimate.acoustic_steps) << " acoustic steps for " << options.fluid.end_time << " s, about "
               << estimate.bytes / 1e6 << " MB, about " << std::llround(estimate.seconds() / 60.0) << " min on 2 cores\n";
     estimate.requireMemory();
-    return estimate;
 }
 
 void HydrostaticTank::startAtRest(const HydrostaticTankOptions &options)
 {
     requireWeakCompressibility(water.material<WeaklyCompressibleFluid>(), speedScale()); // before relaxing
+    system.setOutputFolder(options.run.output);
     if (options.fitting.relax_steps > 0)
     {
         std::ostringstream set_up;
@@ -180,5 +169,15 @@ void HydrostaticTank::startAtRest(const HydrostaticTankOptions &options)
     initializeWallParticles(walls);
     if (options.skin > 0.0)
         water.setNeighbourSkin(options.skin * dx);
+}
+
+FluidTimeStepperOptions HydrostaticTank::stepperOptions(const HydrostaticTankOptions &options) const
+{
+    FluidTimeStepperOptions stepper;
+    stepper.gravity = gravity();
+    stepper.reference_speed = speedScale();
+    stepper.gradient_normalisation = normalisations.at(options.normalisation);
+    stepper.riemann_limiter = options.riemann_limiter;
+    return stepper;
 }
 } // namespace bodyfit

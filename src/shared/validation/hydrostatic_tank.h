@@ -40,9 +40,6 @@ struct HydrostaticTankOptions
     FittingSettings fitting;
     std::string normalisation = "arrangement";
     bool riemann_limiter = false;
-    /** The stepper's options for the tank: gravity, sqrt(gH) as the reference speed, and the
-     *  pressure term's normalisation and Riemann limiter given. */
-    FluidTimeStepperOptions stepperOptions() const;
 };
 
 class HydrostaticTankCommandLine : public FluidCaseCommandLine
@@ -68,10 +65,14 @@ class HydrostaticTank
 
     HydrostaticTank(const HydrostaticTankSetup &setup, const HydrostaticTankOptions &options);
     /** Particles, steps, memory and time of the run, printed; InputError if it does not fit in memory. */
-    FluidRunEstimate printEstimate(const HydrostaticTankOptions &options) const;
-    /** The water and walls body-fitted (fitOrReload, kept in the output folder) unless
-     *  --relax-steps is 0, then the water compressed hydrostatically, fluid and walls at rest. */
+    void printEstimate(const HydrostaticTankOptions &options) const;
+    /** The output folder made; the water and walls body-fitted (fitOrReload, kept in the output
+     *  folder) unless --relax-steps is 0, then the water compressed hydrostatically, fluid and
+     *  walls at rest. */
     void startAtRest(const HydrostaticTankOptions &options);
+    /** The stepper's options for the tank: gravity, sqrt(gH) as the reference speed, and the
+     *  pressure term's normalisation and Riemann limiter as the options give them. */
+    FluidTimeStepperOptions stepperOptions(const HydrostaticTankOptions &options) const;
 
     Real speedScale() const { return std::sqrt(g * depth); }
     Vecd gravity() const { return -g * Vecd::Unit(Dimensions - 1); }

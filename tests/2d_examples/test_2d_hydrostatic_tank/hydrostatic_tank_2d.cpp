@@ -29,7 +29,7 @@ try
     ContactRelation water_walls(tank.water, {&tank.walls});
     ComplexRelation water_complex(water_inner, water_walls);
     ContactRelation probes_water(tank.probes, {&tank.water});
-    FluidTimeStepper stepper(water_complex, options.stepperOptions());
+    FluidTimeStepper stepper(water_complex, tank.stepperOptions(options));
     BodyPartByCell whole_tank(tank.water, "WholeTank", BoxShape("TankInside", Vecd::Zero(), setup.tank_size));
     SimpleDynamics<DampingZone> settling(whole_tank, /*rate, 1/s*/ 20.0);
     stepper.addAdvectionStepAction([&](Real t, Real dt) {

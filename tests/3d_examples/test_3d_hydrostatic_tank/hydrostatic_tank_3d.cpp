@@ -1,9 +1,9 @@
 // 3-D hydrostatic tank: a 0.5 m x 0.5 m tank 1.2 m high, water 1 m deep, settling under gravity
 // from body-fitted particles. The CI run (--check, H/dx = 30, 10 s of which 5 s damped) asserts the
-// settled state: the bottom's pressure against rho0 g H, a flat surface, no energy gained. In 3-D
-// at H/30 the particle noise exceeds the aim of 1e-3 sqrt(gH) and the bottom pressure reads about
-// 1 % low: --check allows twice the one and 1.5 % for the other. The tank, its start and its
-// record are the library's (hydrostatic_tank*.h); the scheme is here.
+// settled state: the bottom's pressure against rho0 g H, a flat surface, no energy gained. At H/30
+// in 3-D neither the RMS speed's aim nor the pressure's is met (docs/validation/hydrostatic_tank.md):
+// --check's bounds are wider, as set below. The tank, its start and its record are the library's
+// (hydrostatic_tank*.h); the scheme is here.
 #include "bodyfit_fluids.h"
 #include "hydrostatic_tank_report.h"
 
@@ -31,7 +31,7 @@ try
     ContactRelation water_walls(tank.water, {&tank.walls});
     ComplexRelation water_complex(water_inner, water_walls);
     ContactRelation probes_water(tank.probes, {&tank.water});
-    FluidTimeStepper stepper(water_complex, options.stepperOptions());
+    FluidTimeStepper stepper(water_complex, tank.stepperOptions(options));
     BodyPartByCell whole_tank(tank.water, "WholeTank", BoxShape("TankInside", Vecd::Zero(), setup.tank_size));
     SimpleDynamics<DampingZone> settling(whole_tank, /*rate, 1/s*/ 20.0);
     stepper.addAdvectionStepAction([&](Real t, Real dt) {
