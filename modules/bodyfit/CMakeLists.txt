@@ -8,7 +8,7 @@ target_link_libraries(bodyfit_generator PUBLIC bodyfit)
 target_compile_definitions(bodyfit_generator PRIVATE BODYFIT_VERSION="${PROJECT_VERSION}")
 target_compile_options(bodyfit_generator PRIVATE -Wall -Wextra)
 
-add_library(bodyfit_cli_core STATIC generate.cpp generate_bodies.cpp json_writer.cpp progress.cpp file_checksum.cpp output_folder.cpp)
+add_library(bodyfit_cli_core STATIC generate.cpp generate_bodies.cpp summary_json.cpp json_writer.cpp progress.cpp file_checksum.cpp output_folder.cpp)
 target_link_libraries(bodyfit_cli_core PUBLIC bodyfit_generator)
 target_compile_options(bodyfit_cli_core PRIVATE -Wall -Wextra)
 

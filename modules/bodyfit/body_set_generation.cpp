@@ -182,6 +182,89 @@ void findThinWall(const SPHBody &fluid, const Shape &wall, const BoundingBox &wa
     });
 }
 
+/** A fluid's open surface, from its lattice: the surface-layer particles (within dx of its own
+ *  surface) whose nearest surface point has no wall or solid within dx, each standing for dx^2
+ *  of surface. */
+OpenSurface measureOpenSurface(std::size_t f, const std::vector<PlannedBody> &planned, const SPHBody &fluid, const Vecd &up)
+{
+    const Real dx = fluid.dx();
+    std::vector<std::size_t> holders;
+    for (std::size_t b = 0; b < planned.size(); ++b)
+        if (planned[b].spec.role != Role::fluid && boxesMeet(planned[f].box, planned[b].box, dx))
+            holders.push_back(b);
+    const auto &positions = fluid.particles().positions();
+    const Real not_open = std::numeric_limits<Real>::quiet_NaN();
+    std::vector<Vecd> normals(positions.size(), Vecd::Constant(not_open));
+    tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t i) {
+        Vecd normal;
+        const Real d = planned[f].shape->signedDistanceAndNormalWithin(positions[i], 2.0 * dx, normal);
+        if (!(d >= -dx && d < 0.0) || normal.squaredNorm() == 0.0)
+            return;
+        const Vecd surface_point = positions[i] - d * normal;
+        for (const std::size_t b : holders)
+            if (planned[b].box.expanded(dx).contains(surface_point) &&
+                planned[b].shape->signedDistanceWithin(surface_point, 2.0 * dx) < dx)
+                return;
+        normals[i] = normal.normalized();
+    });
+    OpenSurface open;
+    open.body = fluid.name();
+    std::size_t count = 0;
+    Vecd sum = Vecd::Zero();
+    for (const Vecd &normal : normals) // in order: the sum is the same on any number of threads
+        if (!std::isnan(normal[0]))
+            ++count, sum += normal;
+    if (count == 0)
+        return open;
+    const double per_particle = std::pow(dx, Dimensions - 1);
+    open.area = count * per_particle;
+    if (sum.norm() > 1e-6 * count)
+        open.mean_normal = sum.normalized();
+    const bool up_given = up.squaredNorm() > 0.0;
+    Finding off, not_up;
+    tbb::parallel_for(std::size_t(0), normals.size(), [&](std::size_t i) {
+        if (std::isnan(normals[i][0]))
+            return;
+        if (!(normals[i].dot(open.mean_normal) >= std::sqrt(3.0) / 2.0))
+            off.add(i);
+        if (up_given && !(normals[i].dot(up) >= 0.5))
+            not_up.add(i);
+    });
+    open.area_off_mean = off.count * per_particle;
+    open.area_not_up = not_up.count * per_particle;
+    const std::size_t example = not_up.count > 0 ? not_up.first.load() : off.first.load();
+    if (example < positions.size())
+        open.first_off = positions[example];
+    return open;
+}
+
+/** The open surfaces of a set-up's fluids: with --up, one facing sideways or down leaks and is
+ *  refused; without it, one facing several ways is a warning. */
+void checkOpenSurfaces(FittedBodySet &run, const std::vector<SPHBody *> &bodies, const Vecd &up)
+{
+    const auto &planned = run.plan.bodies;
+    if (std::none_of(planned.begin(), planned.end(), [](const PlannedBody &b) { return b.spec.role != Role::fluid; }))
+        return;
+    for (std::size_t f = 0; f < bodies.size(); ++f)
+    {
+        if (planned[f].spec.role != Role::fluid)
+            continue;
+        const OpenSurface open = measureOpenSurface(f, planned, *bodies[f], up);
+        run.open_surfaces.push_back(open);
+        const std::string where = formatG(open.area, 4) + " of its surface has no wall or solid within dx";
+        if (open.area_not_up > 0.0)
+            throw InputError("fluid " + named(open.body) + " is not enclosed by the walls: " + where + ", and " +
+                             formatG(open.area_not_up, 4) + " of that faces sideways or down (more than 60 degrees from "
+                             "--up), e.g. at " + pointText(open.first_off) +
+                             "; close the gap in the walls there, or check --up");
+        if (open.area_off_mean > 0.0)
+            run.warnings.push_back("fluid " + named(open.body) + ": " + where + ", and " + formatG(open.area_off_mean, 4) +
+                                   " of that faces more than 30 degrees away from the rest, e.g. at " +
+                                   pointText(open.first_off) +
+                                   ": a gap in the walls? (--up AXIS refuses a fluid whose open surface does not face up)");
+    }
+}
+
 /** Cells of size dx holding a body's particles, to find the nearest of them to a point. */
 class ParticleGrid
 {
@@ -492,6 +575,7 @@ FittedBodySet fitBodySet(const GenerateOptions &given, GenerationObserver &obser
     // The set-up's checks on the particles themselves, before the long part.
     requireFluidsWithinTheWalls(run.plan.bodies, run.bodies, dx);
     requireNoOverlap(run.plan.bodies, run.bodies, dx);
+    checkOpenSurfaces(run, bodies, Vecd(options.up[0], options.up[1], options.up[2]));
     for (std::size_t f = 0; f < bodies.size(); ++f)
     {
         if (run.plan.bodies[f].spec.role != Role::fluid)
@@ -511,8 +595,16 @@ FittedBodySet fitBodySet(const GenerateOptions &given, GenerationObserver &obser
                                         named(bodies[f]->name()) + " reaches into it beside " +
                                         std::to_string(thin.count.load()) + " of its particles, e.g. at " +
                                         pointText(bodies[f]->particles().positions()[thin.first]);
+            // A gap in a wall shows first as the wall's edge beside the fluid.
+            const auto open = std::find_if(run.open_surfaces.begin(), run.open_surfaces.end(),
+                                           [&](const OpenSurface &s) { return s.body == bodies[f]->name(); });
+            const std::string gap = open != run.open_surfaces.end() && open->area_off_mean > 0.0
+                                        ? " (and " + formatG(open->area_off_mean, 4) + " of the fluid's surface beside no "
+                                          "wall or solid faces away from the rest, e.g. at " + pointText(open->first_off) +
+                                          ": is there a gap in the walls?)"
+                                        : "";
             if (wall.spec.role == Role::wall)
-                throw InputError(problem + ": make the wall thicker, or give it --role " + wall.spec.name + "=solid");
+                throw InputError(problem + gap + ": make the wall thicker, or give it --role " + wall.spec.name + "=solid");
             run.warnings.push_back(problem + ": the fluid there sees part of its kernel empty");
         }
     }

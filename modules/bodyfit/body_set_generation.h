@@ -69,6 +69,18 @@ struct InterfaceFigures
     double min_distance = 0.0;    // to the nearest particle of other
 };
 
+/** The part of a fluid's surface with no wall or solid beside it (none within dx), measured on
+ *  its lattice before relaxing: a free surface, or a gap in the walls. */
+struct OpenSurface
+{
+    std::string body;
+    double area = 0.0;                // its surface-layer particles there, each dx^2 of surface
+    bodyfit::Vecd mean_normal = bodyfit::Vecd::Zero(); // outward, unit (zero when there is none)
+    double area_off_mean = 0.0;       // of area, facing more than 30 degrees from mean_normal
+    double area_not_up = 0.0;         // of area, facing more than 60 degrees from --up (0 without it)
+    bodyfit::Vecd first_off = bodyfit::Vecd::Zero(); // a particle facing off the mean (or not up, with --up)
+};
+
 /** A set-up filled: every body's relaxed particles, measured at the end. */
 struct FittedBodySet
 {
@@ -78,6 +90,7 @@ struct FittedBodySet
     std::vector<std::unique_ptr<bodyfit::SPHBody>> bodies; // in the plan's order, after system: destroyed first
     std::vector<bodyfit::RelaxationDiagnostics> diagnostics; // each body against its own shape, at the end
     std::vector<InterfaceFigures> interfaces;
+    std::vector<OpenSurface> open_surfaces; // of every fluid, when the set-up has walls or solids
     std::vector<std::string> warnings; // solids thinner than the fluid's kernel reach, ...
     double level_set_seconds = 0, generation_seconds = 0, relaxation_seconds = 0, measure_seconds = 0;
     double level_set_bytes = 0;
@@ -86,7 +99,7 @@ struct FittedBodySet
 /** Runs the pipeline; the relaxation's steps reach observer.step (d_avg and residual NaN: the bodies
  *  are measured at the end only). Throws bodyfit::InputError for bad input, before relaxing where
  *  the particles show it: bodies overlapping by more than dx, a wall thinner than the kernel's
- *  reach beside a fluid. */
+ *  reach beside a fluid, with --up a fluid whose surface beside no wall faces sideways or down. */
 FittedBodySet fitBodySet(const GenerateOptions &options, GenerationObserver &observer);
 
 /** The particles as another code starts from them: positions, volumes and, for walls and solids,

@@ -28,7 +28,7 @@ const char *const kFormats[] = {"vtp", "csv", "reload", "ply", "h5part", "sphinx
 const char *const kValueOptions[] = {"--dx",      "--scale",        "--translate", "--steps",
                                      "--tolerance", "--seed",       "--perturbation", "--threads",
                                      "--out",     "--format",       "--refinement", "--body",
-                                     "--role",    "--smoothing-ratio", "--domain"};
+                                     "--role",    "--smoothing-ratio", "--domain", "--up"};
 
 std::string trim(const std::string &text)
 {
@@ -159,6 +159,19 @@ std::vector<BodySpec> parseBodies(const std::vector<std::string> &meshes, const 
     return bodies;
 }
 
+/** "+x", "-y", "z", ...: a unit vector along an axis. */
+std::array<double, 3> parseAxis(const std::string &option, const std::string &text)
+{
+    const std::string axis = trim(text);
+    const bool minus = !axis.empty() && axis[0] == '-';
+    const std::string letter = !axis.empty() && (axis[0] == '-' || axis[0] == '+') ? axis.substr(1) : axis;
+    std::array<double, 3> direction{0.0, 0.0, 0.0};
+    if (letter != "x" && letter != "y" && letter != "z")
+        throw InputError(option + " must be an axis, +x, -x, +y, -y, +z or -z, got " + quoted(text));
+    direction[letter[0] - 'x'] = minus ? -1.0 : 1.0;
+    return direction;
+}
+
 std::vector<double> parseDomain(const std::string &option, const std::string &text)
 {
     std::vector<double> corners;
@@ -183,7 +196,7 @@ GenerateOptions parseGenerate(const std::vector<std::string> &tokens, bool &help
     std::string dx, scale, translate, steps, tolerance, seed, perturbation, threads, out, format, refinement;
     bool dry_run = false, quiet = false;
     std::vector<std::string> meshes, body_texts, role_texts;
-    std::string smoothing_ratio, domain;
+    std::string smoothing_ratio, domain, up;
     visible.add_options()                                 //
         ("help,h", "")                                    //
         ("dx", po::value<std::string>(&dx))               //
@@ -201,6 +214,7 @@ GenerateOptions parseGenerate(const std::vector<std::string> &tokens, bool &help
         ("role", po::value<std::vector<std::string>>(&role_texts)) //
         ("smoothing-ratio", po::value<std::string>(&smoothing_ratio)) //
         ("domain", po::value<std::string>(&domain))       //
+        ("up", po::value<std::string>(&up))               //
         ("dry-run", po::bool_switch(&dry_run))            //
         ("quiet", po::bool_switch(&quiet))                //
         ("mesh", po::value<std::vector<std::string>>(&meshes));
@@ -308,6 +322,12 @@ GenerateOptions parseGenerate(const std::vector<std::string> &tokens, bool &help
     }
     if (values.count("domain"))
         options.domain = parseDomain("--domain", domain);
+    if (values.count("up"))
+    {
+        if (!options.severalBodies())
+            throw InputError("--up says which way a set-up's fluids face their free surface: give two or more bodies");
+        options.up = parseAxis("--up", up);
+    }
     if (options.severalBodies())
     {
         if (options.tolerance > 0.0)
@@ -564,6 +584,9 @@ std::string generateHelpText()
                "  --domain X0,Y0,Z0,X1,Y1,Z1  the lattice's and cell lists' box (default the bodies'\n"
                "                      box grown by 4 DX): a case program's own domain gives its\n"
                "                      particles bit for bit\n"
+               "  --up AXIS           +x, -x, +y, -y, +z or -z: against gravity. A fluid's surface\n"
+               "                      with no wall or solid beside it must then face up (a free\n"
+               "                      surface), or the set-up is refused as leaking\n"
                "  They relax for --steps (default 200; no --tolerance); each body's particles go to\n"
                "  NAME.vtp, NAME.csv, ... as --format says, with bodies.pvd (ParaView) and\n"
                "  summary.json: each body against its own shape, and every interface (the gap to\n"

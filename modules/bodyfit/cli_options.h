@@ -52,6 +52,7 @@ struct GenerateOptions
     std::vector<BodySpec> bodies; // two or more: the set-up fitted together (mesh unused)
     double smoothing_ratio = 0.0; // h / dx; 0: the method's 1.05
     std::vector<double> domain;   // lower then upper corner; empty: the bodies' box grown by 4 dx
+    std::array<double, 3> up{0.0, 0.0, 0.0}; // against gravity, a unit axis; zero: not given
     double dx = 0.0;
     double scale = 1.0;
     std::array<double, 3> translation{0.0, 0.0, 0.0};

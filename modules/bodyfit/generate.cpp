@@ -4,6 +4,7 @@
 #include "json_writer.h"
 #include "output_folder.h"
 #include "progress.h"
+#include "summary_json.h"
 
 #include "atomic_file.h"
 #include "bodyfit.h"
@@ -45,31 +46,17 @@ void onInterrupt(int signal_number)
 
 // ---------------------------------------------------------------------------------------------
 // Text output.
-std::string formatVector(const Vecd &v)
-{
-    std::string text;
-    for (int d = 0; d < Dimensions; ++d)
-        text += (d ? " " : "") + formatG(v[d]);
-    return text;
-}
-
-void line(std::ostream &out, const std::string &name, const std::string &value)
-{
-    char text[64];
-    std::snprintf(text, sizeof(text), "  %-30s ", name.c_str());
-    out << text << value << "\n";
-}
 
 void printMeshFacts(std::ostream &out, const MeshFacts &mesh)
 {
-    line(out, "mesh", mesh.path);
-    line(out, "triangles", std::to_string(mesh.triangles));
-    line(out, "bounding box lower", formatVector(mesh.box.lower));
-    line(out, "bounding box upper", formatVector(mesh.box.upper));
-    line(out, "bounding box size", formatVector(mesh.box.size()));
-    line(out, "enclosed volume", formatG(mesh.enclosed_volume));
+    summaryLine(out, "mesh", mesh.path);
+    summaryLine(out, "triangles", std::to_string(mesh.triangles));
+    summaryLine(out, "bounding box lower", vectorText(mesh.box.lower));
+    summaryLine(out, "bounding box upper", vectorText(mesh.box.upper));
+    summaryLine(out, "bounding box size", vectorText(mesh.box.size()));
+    summaryLine(out, "enclosed volume", formatG(mesh.enclosed_volume));
     for (const auto &warning : mesh.warnings)
-        line(out, "mesh warning", warning);
+        summaryLine(out, "mesh warning", warning);
 }
 
 void printDryRun(std::ostream &out, const GenerateOptions &options, const MeshFacts &mesh, const RunEstimate &estimate,
@@ -77,36 +64,29 @@ void printDryRun(std::ostream &out, const GenerateOptions &options, const MeshFa
 {
     out << "bodyfit generate --dry-run: the mesh was read; nothing is generated or written\n";
     printMeshFacts(out, mesh);
-    line(out, "surface area", formatG(mesh.surface_area));
-    line(out, "dx", formatG(options.dx));
-    line(out, "expected particles", formatG(std::round(estimate.expected_particles), 15) +
+    summaryLine(out, "surface area", formatG(mesh.surface_area));
+    summaryLine(out, "dx", formatG(options.dx));
+    summaryLine(out, "expected particles", formatG(std::round(estimate.expected_particles), 15) +
                                         "  (enclosed volume / dx^3 = " + formatG(estimate.expected_particles) + ")");
-    line(out, "lattice cells in the box", formatG(estimate.lattice_cells) + "  (the most particles there can be)");
-    line(out, "level-set spacing", formatG(options.dx / options.refinement) + "  (dx / " +
+    summaryLine(out, "lattice cells in the box", formatG(estimate.lattice_cells) + "  (the most particles there can be)");
+    summaryLine(out, "level-set spacing", formatG(options.dx / options.refinement) + "  (dx / " +
                                        std::to_string(options.refinement) + ")");
-    line(out, "estimated peak memory",
+    summaryLine(out, "estimated peak memory",
          formatBytes(estimate.peakBytes()) + "  (the mesh as read " + formatBytes(estimate.mesh_bytes) + ", particles " +
              formatBytes(estimate.particle_bytes) + " at " + formatG(relaxationBytesPerParticle(smoothingRatioOf(options)), 4) + " B each, level set " +
              formatBytes(estimate.level_set_bytes) + ")");
-    line(out, "memory available", formatBytes(availableMemoryBytes()));
-    line(out, "relaxation steps", options.tolerance > 0.0
+    summaryLine(out, "memory available", formatBytes(availableMemoryBytes()));
+    summaryLine(out, "relaxation steps", options.tolerance > 0.0
                                       ? "until the interior residual < " + formatG(options.tolerance) + ", at most " +
                                             std::to_string(tolerance_step_limit)
                                       : std::to_string(options.steps));
-    line(out, "reading the mesh took", formatG(read_seconds, 3) + " s");
+    summaryLine(out, "reading the mesh took", formatG(read_seconds, 3) + " s");
     if (estimate.expected_particles < 1.0)
         out << "  warning: dx is larger than the body: no lattice cell centre may fall inside it\n";
 }
 
 // ---------------------------------------------------------------------------------------------
 // summary.json
-void jsonVector(JsonWriter &json, const std::string &name, const Vecd &v)
-{
-    json.key(name).beginArray();
-    for (int d = 0; d < Dimensions; ++d)
-        json.value(double(v[d]));
-    json.endArray();
-}
 
 void jsonDiagnostics(JsonWriter &json, const std::string &name, const RelaxationDiagnostics &d)
 {
@@ -173,33 +153,7 @@ void writeSummaryJson(const std::string &path, const RunRecord &run)
     json.endArray();
     json.endObject();
 
-    json.key("options").beginObject();
-    json.member("dx", o.dx);
-    json.member("scale", o.scale);
-    json.key("translate").beginArray();
-    for (double t : o.translation)
-        json.value(t);
-    json.endArray();
-    json.key("steps");
-    if (o.tolerance > 0.0)
-        json.null();
-    else
-        json.value(o.steps);
-    json.key("tolerance");
-    if (o.tolerance > 0.0)
-        json.value(o.tolerance);
-    else
-        json.null();
-    json.member("seed", std::uint64_t(o.seed));
-    json.member("perturbation", o.perturbation);
-    json.member("refinement", o.refinement);
-    json.member("threads", o.threads);
-    json.member("out", o.output);
-    json.key("format").beginArray();
-    for (const auto &format : o.formats)
-        json.value(format);
-    json.endArray();
-    json.endObject();
+    jsonOptions(json, o);
 
     json.key("domain").beginObject();
     jsonVector(json, "lower", run.domain.lower);
@@ -243,17 +197,7 @@ void writeSummaryJson(const std::string &path, const RunRecord &run)
     for (const auto &[what, name] : run.files)
         json.member(what, name);
     json.endObject();
-    // Each file beside this summary with its size and 64-bit FNV-1a checksum (file_checksum.h):
-    // a file that does not match belongs to no run this summary describes.
-    json.key("file_checksums").beginObject();
-    for (const auto &[name, sum] : run.checksums)
-    {
-        json.key(name).beginObject();
-        json.member("bytes", sum.bytes);
-        json.member("fnv1a64", sum.hex());
-        json.endObject();
-    }
-    json.endObject();
+    jsonFileChecksums(json, run.checksums);
     json.endObject();
     file.commit();
 }
@@ -262,13 +206,13 @@ void printSummary(std::ostream &out, const RunRecord &run, const std::string &fo
 {
     out << "bodyfit generate: done\n";
     printMeshFacts(out, run.mesh);
-    line(out, "domain lower", formatVector(run.domain.lower));
-    line(out, "domain upper", formatVector(run.domain.upper));
-    line(out, "dx", formatG(run.options->dx));
+    summaryLine(out, "domain lower", vectorText(run.domain.lower));
+    summaryLine(out, "domain upper", vectorText(run.domain.upper));
+    summaryLine(out, "dx", formatG(run.options->dx));
     if (run.options->tolerance > 0.0)
-        line(out, "tolerance", formatG(run.options->tolerance) +
+        summaryLine(out, "tolerance", formatG(run.options->tolerance) +
                                    (run.converged ? "  (reached)" : "  (not reached in the step limit)"));
-    line(out, "threads", std::to_string(run.threads));
+    summaryLine(out, "threads", std::to_string(run.threads));
     const double steps = run.steps_run;
     printRunSummary(out,
                     {{"particles", double(run.particles)},
@@ -287,7 +231,7 @@ void printSummary(std::ostream &out, const RunRecord &run, const std::string &fo
                      {"peak resident memory [MB]", peakResidentMemoryBytes() / 1.0e6}},
                     run.history->rows().front(), run.history->rows().back());
     for (const auto &reason : run.degraded)
-        line(out, "RESULT DEGRADED", reason);
+        summaryLine(out, "RESULT DEGRADED", reason);
     out << "\n  files in " << folder << ":";
     for (const auto &[what, name] : run.files)
         out << " " << name;
@@ -328,7 +272,7 @@ int runGenerate(const GenerateOptions &options, std::ostream &out, std::ostream 
         out.flush();
         requirePlannedMemory(plan);
         requireMemoryForParticles(plan.mesh->partBoxes(), plan.options.dx, plan.body_name);
-        line(out, "fits in memory", "yes");
+        summaryLine(out, "fits in memory", "yes");
         return exit_success;
     }
     // The folder is made and locked before the mesh is read: a bad or busy --out fails at once.

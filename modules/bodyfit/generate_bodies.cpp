@@ -5,6 +5,7 @@
 #include "generate.h"
 #include "json_writer.h"
 #include "output_folder.h"
+#include "summary_json.h"
 
 #include "atomic_file.h"
 #include "memory_estimate.h"
@@ -20,42 +21,27 @@ using namespace bodyfit;
 
 namespace
 {
-void line(std::ostream &out, const std::string &name, const std::string &value)
-{
-    char text[64];
-    std::snprintf(text, sizeof(text), "  %-30s ", name.c_str());
-    out << text << value << "\n";
-}
-
-std::string vectorText(const Vecd &v)
-{
-    std::string text;
-    for (int d = 0; d < Dimensions; ++d)
-        text += (d ? " " : "") + formatG(v[d]);
-    return text;
-}
-
 std::string shapeText(const BodySpec &spec) { return spec.shape_is_path ? spec.shape : "\"" + spec.shape + "\""; }
 
 void printPlan(std::ostream &out, const BodySetPlan &plan)
 {
     for (const MeshFacts &mesh : plan.meshes)
     {
-        line(out, "mesh", mesh.path + ": " + std::to_string(mesh.triangles) + " triangles, enclosed volume " +
+        summaryLine(out, "mesh", mesh.path + ": " + std::to_string(mesh.triangles) + " triangles, enclosed volume " +
                               formatG(mesh.enclosed_volume));
         for (const auto &warning : mesh.warnings)
-            line(out, "mesh warning", warning);
+            summaryLine(out, "mesh warning", warning);
     }
     for (const PlannedBody &body : plan.bodies)
     {
-        line(out, "body " + body.spec.name, nameOf(body.spec.role) + ", " + shapeText(body.spec));
-        line(out, "  box", vectorText(body.box.lower) + " to " + vectorText(body.box.upper));
-        line(out, "  expected particles", formatG(std::round(body.expected_particles), 15));
-        line(out, "  level set", formatBytes(body.level_set_bytes) + " at dx / " + std::to_string(body.refinement));
+        summaryLine(out, "body " + body.spec.name, nameOf(body.spec.role) + ", " + shapeText(body.spec));
+        summaryLine(out, "  box", vectorText(body.box.lower) + " to " + vectorText(body.box.upper));
+        summaryLine(out, "  expected particles", formatG(std::round(body.expected_particles), 15));
+        summaryLine(out, "  level set", formatBytes(body.level_set_bytes) + " at dx / " + std::to_string(body.refinement));
     }
-    line(out, "domain", vectorText(plan.domain.lower) + " to " + vectorText(plan.domain.upper));
-    line(out, "dx", formatG(plan.options.dx));
-    line(out, "h / dx", formatG(smoothingRatioOf(plan.options)));
+    summaryLine(out, "domain", vectorText(plan.domain.lower) + " to " + vectorText(plan.domain.upper));
+    summaryLine(out, "dx", formatG(plan.options.dx));
+    summaryLine(out, "h / dx", formatG(smoothingRatioOf(plan.options)));
 }
 
 void printDryRun(std::ostream &out, const BodySetPlan &plan, int threads)
@@ -65,26 +51,19 @@ void printDryRun(std::ostream &out, const BodySetPlan &plan, int threads)
     double particles = 0.0;
     for (const PlannedBody &body : plan.bodies)
         particles += body.expected_particles;
-    line(out, "expected particles", formatG(std::round(particles), 15));
-    line(out, "estimated peak memory", formatBytes(plan.peakBytes()) + "  (the meshes as read " +
+    summaryLine(out, "expected particles", formatG(std::round(particles), 15));
+    summaryLine(out, "estimated peak memory", formatBytes(plan.peakBytes()) + "  (the meshes as read " +
                                            formatBytes(plan.mesh_bytes) + ", particles " +
                                            formatBytes(plan.particleBytes()) + ", level sets " +
                                            formatBytes(plan.levelSetBytes()) + ")");
-    line(out, "memory available", formatBytes(availableMemoryBytes()));
-    line(out, "relaxation steps", std::to_string(plan.options.steps));
-    line(out, "estimated relaxation time", formatDuration(plan.relaxationSeconds(threads)) + "  (at about " +
+    summaryLine(out, "memory available", formatBytes(availableMemoryBytes()));
+    summaryLine(out, "relaxation steps", std::to_string(plan.options.steps));
+    summaryLine(out, "estimated relaxation time", formatDuration(plan.relaxationSeconds(threads)) + "  (at about " +
                                                formatG(plan.relaxationRate(threads), 2) + " particle-steps/s on " +
                                                std::to_string(threads) + " threads)");
-    line(out, "reading the meshes took", formatG(plan.read_seconds, 3) + " s");
+    summaryLine(out, "reading the meshes took", formatG(plan.read_seconds, 3) + " s");
 }
 
-void jsonVector(JsonWriter &json, const std::string &name, const Vecd &v)
-{
-    json.key(name).beginArray();
-    for (int d = 0; d < Dimensions; ++d)
-        json.value(double(v[d]));
-    json.endArray();
-}
 
 struct WrittenSet
 {
@@ -114,24 +93,7 @@ void writeSummaryJson(const std::string &path, const FittedBodySet &run, const W
         json.endObject();
     }
     json.endArray();
-    json.key("options").beginObject();
-    json.member("dx", o.dx);
-    json.member("scale", o.scale);
-    json.key("translate").beginArray();
-    for (double t : o.translation)
-        json.value(t);
-    json.endArray();
-    json.member("steps", o.steps);
-    json.member("seed", std::uint64_t(o.seed));
-    json.member("perturbation", o.perturbation);
-    json.member("smoothing_ratio", smoothingRatioOf(o));
-    json.member("threads", o.threads);
-    json.member("out", o.output);
-    json.key("format").beginArray();
-    for (const auto &format : o.formats)
-        json.value(format);
-    json.endArray();
-    json.endObject();
+    jsonOptions(json, o);
     json.key("domain").beginObject();
     jsonVector(json, "lower", run.plan.domain.lower);
     jsonVector(json, "upper", run.plan.domain.upper);
@@ -179,6 +141,20 @@ void writeSummaryJson(const std::string &path, const FittedBodySet &run, const W
         json.endObject();
     }
     json.endArray();
+    json.key("open_surfaces").beginArray();
+    for (const OpenSurface &open : run.open_surfaces)
+    {
+        json.beginObject();
+        json.member("body", open.body);
+        json.member("area", open.area);
+        json.key("mean_normal").beginArray();
+        for (int d = 0; d < Dimensions; ++d)
+            json.value(double(open.mean_normal[d]));
+        json.endArray();
+        json.member("area_off_mean", open.area_off_mean);
+        json.endObject();
+    }
+    json.endArray();
     json.key("warnings").beginArray();
     for (const auto &warning : run.warnings)
         json.value(warning);
@@ -213,15 +189,7 @@ void writeSummaryJson(const std::string &path, const FittedBodySet &run, const W
         json.member(body.empty() ? what : body + " " + format, name);
     }
     json.endObject();
-    json.key("file_checksums").beginObject();
-    for (const auto &[name, sum] : written.checksums)
-    {
-        json.key(name).beginObject();
-        json.member("bytes", sum.bytes);
-        json.member("fnv1a64", sum.hex());
-        json.endObject();
-    }
-    json.endObject();
+    jsonFileChecksums(json, written.checksums);
     json.endObject();
     file.commit();
 }
@@ -244,8 +212,8 @@ void printSummary(std::ostream &out, const FittedBodySet &run, const WrittenSet 
 {
     out << "bodyfit generate: done\n";
     printPlan(out, run.plan);
-    line(out, "relaxation steps", std::to_string(run.plan.options.steps));
-    line(out, "threads", std::to_string(run.threads));
+    summaryLine(out, "relaxation steps", std::to_string(run.plan.options.steps));
+    summaryLine(out, "threads", std::to_string(run.threads));
     out << "\n  body             particles   D_avg_exact/dx  spacing_min/dx  outside own shape\n";
     std::size_t total = 0;
     for (std::size_t k = 0; k < run.bodies.size(); ++k)
@@ -267,17 +235,24 @@ void printSummary(std::ostream &out, const FittedBodySet &run, const WrittenSet 
                       f.min_distance);
         out << text;
     }
+    for (const OpenSurface &open : run.open_surfaces)
+    {
+        std::string facing;
+        for (int d = 0; d < Dimensions; ++d)
+            facing += (d ? ", " : "") + formatG(open.mean_normal[d], 3);
+        summaryLine(out, open.body + " open surface", formatG(open.area, 4) + " facing (" + facing + ")");
+    }
     for (const std::string &warning : run.warnings)
-        line(out, "warning", warning);
+        summaryLine(out, "warning", warning);
     out << "\n";
-    line(out, "particles", std::to_string(total));
-    line(out, "level sets [s]", formatG(run.level_set_seconds, 3));
-    line(out, "relaxation [s]", formatG(run.relaxation_seconds, 3));
-    line(out, "particle-steps per second",
+    summaryLine(out, "particles", std::to_string(total));
+    summaryLine(out, "level sets [s]", formatG(run.level_set_seconds, 3));
+    summaryLine(out, "relaxation [s]", formatG(run.relaxation_seconds, 3));
+    summaryLine(out, "particle-steps per second",
          formatG(run.relaxation_seconds > 0 ? double(total) * run.plan.options.steps / run.relaxation_seconds : 0.0, 3));
-    line(out, "total [s]", formatG(written.total_seconds, 3));
-    line(out, "estimated peak memory", formatBytes(run.plan.peakBytes()));
-    line(out, "peak resident memory", formatBytes(double(peakResidentMemoryBytes())));
+    summaryLine(out, "total [s]", formatG(written.total_seconds, 3));
+    summaryLine(out, "estimated peak memory", formatBytes(run.plan.peakBytes()));
+    summaryLine(out, "peak resident memory", formatBytes(double(peakResidentMemoryBytes())));
     out << "\n  files in " << folder << ":";
     for (const auto &file : written.files)
         out << " " << file.second;
@@ -296,7 +271,7 @@ int runGenerateBodies(const GenerateOptions &options, std::ostream &out, std::os
         printDryRun(out, plan, thread_limit.threads());
         out.flush();
         requireBodySetMemory(plan);
-        line(out, "fits in memory", "yes");
+        summaryLine(out, "fits in memory", "yes");
         return exit_success;
     }
     OutputFolder folder(options.output); // made and locked before the meshes are read

@@ -236,8 +236,8 @@ py::dict generateParticles(const py::object &mesh_path, const py::object &dx, co
 py::dict generateBodies(const py::object &bodies, const py::object &dx, const py::object &roles,
                         const py::object &steps, const py::object &seed, const py::object &perturbation,
                         const py::object &refinement, const py::object &smoothing_ratio, const py::object &scale,
-                        const py::object &translate, const py::object &domain, const py::object &threads,
-                        const py::object &progress)
+                        const py::object &translate, const py::object &domain, const py::object &up,
+                        const py::object &threads, const py::object &progress)
 {
     if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
         throw py::type_error("progress must be None or a callable (step, step_limit, D_avg, residual), got " +
@@ -284,6 +284,12 @@ py::dict generateBodies(const py::object &bodies, const py::object &dx, const py
             text += (text.empty() ? "" : ",") + numberText(item, "domain");
         add("--domain", text);
     }
+    if (!up.is_none())
+    {
+        if (!py::isinstance<py::str>(up))
+            throw py::type_error("up must be None or an axis, '+x', '-x', '+y', '-y', '+z' or '-z', got " + typeName(up));
+        add("--up", up.cast<std::string>());
+    }
     add("--threads", numberText(threads, "threads"));
     std::vector<const char *> argv;
     for (const auto &arg : args)
@@ -325,6 +331,15 @@ py::dict generateBodies(const py::object &bodies, const py::object &dx, const py
                 interfaces[py::str(f.other)] = figures;
             }
         entry["interfaces"] = interfaces;
+        for (const OpenSurface &open : run->open_surfaces)
+            if (open.body == body.name())
+            {
+                py::dict figures;
+                figures["area"] = open.area;
+                figures["mean_normal"] = py::make_tuple(open.mean_normal[0], open.mean_normal[1], open.mean_normal[2]);
+                figures["area_off_mean"] = open.area_off_mean;
+                entry["open_surface"] = figures;
+            }
         result[py::str(body.name())] = entry;
     }
     return result;
@@ -439,7 +454,7 @@ timings_s. Bad input raises bodyfit.InputError (a ValueError) with the command's
           py::arg("roles") = py::none(), py::arg("steps") = py::none(), py::arg("seed") = 1,
           py::arg("perturbation") = 0.25, py::arg("refinement") = 0, py::arg("smoothing_ratio") = py::none(),
           py::arg("scale") = 1.0, py::arg("translate") = py::make_tuple(0.0, 0.0, 0.0), py::arg("domain") = py::none(),
-          py::arg("threads") = 0, py::arg("progress") = py::none(),
+          py::arg("up") = py::none(), py::arg("threads") = 0, py::arg("progress") = py::none(),
           R"doc(Fill several bodies of a set-up with particles relaxed together, each against its own surface
 and the particles of the bodies it touches.
 
@@ -448,7 +463,8 @@ dict {name: shape} in the bodies' order, a shape a mesh path or an expression of
 bodies' names, box(x0,y0,z0,x1,y1,z1) and shell(t, shape) added and subtracted ("tank.stl -
 Flap"); roles {name: 'fluid' | 'wall' | 'solid'} (default solid); steps (None: 200), seed and
 perturbation, refinement, smoothing_ratio (h / dx; None: 1.05), scale and translate (of meshes,
-boxes and shells), domain (x0, y0, z0, x1, y1, z1; None: the bodies' box grown by 4 dx),
+boxes and shells), domain (x0, y0, z0, x1, y1, z1; None: the bodies' box grown by 4 dx), up
+(an axis against gravity, '+z', '-y', ...: a fluid's surface beside no wall must then face up),
 threads. progress, if given, is called as progress(step, steps, nan, nan) about every 10 % of
 the steps (the bodies are measured at the end only). Nothing is written to disk.
 
@@ -456,7 +472,8 @@ Returns {name: body} in the bodies' order, each a dict: role, positions (N x 3),
 normals (N x 3, walls and solids only: the unit outward normal of the nearest surface point),
 diagnostics (the names of summary.json, against the body's own exact shape) and interfaces
 ({other body: {particles, inside_other, mean_offset, mean_abs_offset, min_distance}}, lengths in
-dx). Bad input raises bodyfit.InputError with the command's message.)doc");
+dx); a fluid's also open_surface ({area, mean_normal, area_off_mean}: its surface with no wall or
+solid within dx, when the set-up has any). Bad input raises bodyfit.InputError with the command's message.)doc");
 
     m.def("read", &readParticleFile, py::arg("path"),
           R"doc(Read a particle file of the library into a dict of numpy arrays.

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <array>
 #include <cstdio>
@@ -187,6 +188,60 @@ TEST_F(BodySet, TheInterfaceFiguresMeasureEachBodyAgainstTheOthersExactShape)
     EXPECT_LE(fitted.interfaces[0].particles, 308u);
     for (const RelaxationDiagnostics &d : fitted.diagnostics)
         EXPECT_EQ(d.particles_outside_exact, 0u);
+}
+
+/** The water of a tank open at the top (0.1 spacing; with --up +z): its open surface is the top, less
+ *  the strip whose surface points lie within dx of the walls, so 8 x 8 of its 10 x 10 top
+ *  particles, each dx^2 of surface. A gap of 0.6 x 0.4 in a side wall opens 4 x 2 more, facing
+ *  sideways: a warning without --up, a refusal with it. */
+TEST_F(BodySet, AFluidsSurfaceBesideNoWallIsItsFreeSurfaceOrAGapInTheWalls)
+{
+    const std::string water = "box(0,0,0,1,1,0.6)", tank = "box(-0.4,-0.4,-0.4,1.4,1.4,1) - box(0,0,0,1,1,5)";
+    GenerationObserver quiet;
+    GenerateOptions whole = setUp(0.1, {body("Water", water, Role::fluid), body("Tank", tank, Role::wall)}, "");
+    whole.steps = 1;
+    whole.up = {0.0, 0.0, 1.0};
+    const FittedBodySet tank_run = fitBodySet(whole, quiet);
+    ASSERT_EQ(tank_run.open_surfaces.size(), 1u);
+    const OpenSurface &top = tank_run.open_surfaces[0];
+    EXPECT_EQ(top.body, "Water");
+    EXPECT_NEAR(top.area, 0.64, 1e-12);
+    EXPECT_LT((top.mean_normal - Vecd(0, 0, 1)).norm(), 1e-12);
+    EXPECT_EQ(top.area_off_mean, 0.0);
+    EXPECT_EQ(top.area_not_up, 0.0);
+    EXPECT_TRUE(tank_run.warnings.empty());
+
+    // The gap's wall as a solid, as a wall so cut is also refused for being thinner than the kernel's reach.
+    GenerateOptions leaking = setUp(0.1, {body("Water", water, Role::fluid),
+                                          body("Tank", tank + " - box(0.2,-1,0.1,0.8,0.5,0.5)", Role::solid)}, "");
+    leaking.steps = 1;
+    const FittedBodySet leak_run = fitBodySet(leaking, quiet);
+    ASSERT_EQ(leak_run.open_surfaces.size(), 1u);
+    const OpenSurface &open = leak_run.open_surfaces[0];
+    EXPECT_NEAR(open.area, 0.72, 1e-12);
+    EXPECT_NEAR(open.area_off_mean, 0.08, 1e-12);
+    EXPECT_EQ(open.area_not_up, 0.0);
+    EXPECT_NEAR(open.first_off[1], 0.05, 0.025 + 1e-12); // in the layer beside the gap
+    const bool warned = std::any_of(leak_run.warnings.begin(), leak_run.warnings.end(), [](const std::string &w) {
+        return w.find("fluid 'Water': 0.72 of its surface has no wall or solid within dx, and 0.08 of that faces more "
+                      "than 30 degrees away from the rest") != std::string::npos &&
+               w.find("a gap in the walls?") != std::string::npos;
+    });
+    EXPECT_TRUE(warned);
+
+    leaking.up = {0.0, 0.0, 1.0};
+    EXPECT_NE(inputErrorText([&] { fitBodySet(leaking, quiet); })
+                  .find("fluid 'Water' is not enclosed by the walls: 0.72 of its surface has no wall or solid within dx, "
+                        "and 0.08 of that faces sideways or down"),
+              std::string::npos);
+    // The same gap in a wall: refused as thin, and the message points at the gap.
+    leaking.up = {0.0, 0.0, 0.0};
+    leaking.bodies[1].role = Role::wall;
+    leaking.output = path("gap");
+    const std::string thin = inputErrorText([&] { run(leaking); });
+    EXPECT_NE(thin.find("wall 'Tank' is thinner than"), std::string::npos) << thin;
+    EXPECT_NE(thin.find("is there a gap in the walls?"), std::string::npos) << thin;
+    EXPECT_FALSE(std::filesystem::exists(path("gap")));
 }
 
 /** A unit cube at the origin without its top face: an open box, its hole too large to close. */

@@ -83,6 +83,12 @@ TEST(CliOptions, DefaultsAndAllOptions)
     const Command tolerance = parse({"generate", "m.stl", "--dx", "1", "--tolerance", "0.002"});
     EXPECT_EQ(tolerance.generate_options.tolerance, 0.002);
     EXPECT_EQ(tolerance.generate_options.stepLimit(), tolerance_step_limit);
+
+    EXPECT_EQ(parse({"generate", "a.stl", "b.stl", "--dx", "1"}).generate_options.up, (std::array<double, 3>{0, 0, 0}));
+    EXPECT_EQ(parse({"generate", "a.stl", "b.stl", "--dx", "1", "--up", "-y"}).generate_options.up,
+              (std::array<double, 3>{0, -1, 0}));
+    EXPECT_EQ(parse({"generate", "a.stl", "b.stl", "--dx", "1", "--up", "+z"}).generate_options.up,
+              (std::array<double, 3>{0, 0, 1}));
 }
 
 TEST(CliOptions, HelpAndVersion)
@@ -121,6 +127,10 @@ TEST(CliOptions, BadUsageNamesTheProblem)
         {{"generate", "a.stl", "b.stl", "--dx", "1", "--domain", "0,0,0,1,1"}, "--domain"},
         {{"generate", "a.stl", "b.stl", "--dx", "1", "--domain", "0,0,0,1,-1,1"}, "--domain"},
         {{"generate", "a.stl", "--dx", "1", "--smoothing-ratio", "0.5"}, "--smoothing-ratio"},
+        {{"generate", "a.stl", "b.stl", "--dx", "1", "--up", "w"}, "--up must be an axis"},
+        {{"generate", "a.stl", "b.stl", "--dx", "1", "--up", "++z"}, "--up must be an axis"},
+        {{"generate", "a.stl", "b.stl", "--dx", "1", "--up", ""}, "--up"},
+        {{"generate", "a.stl", "--dx", "1", "--up", "z"}, "give two or more bodies"},
         {{"generate", "m.stl"}, "--dx"},
         {{"generate", "m.stl", "--dx", "0"}, "--dx"},
         {{"generate", "m.stl", "--dx", "-1"}, "--dx"},

@@ -45,6 +45,20 @@ def test_the_interfaces_are_measured_both_ways(tank_run):
     assert tank_run["Water"]["diagnostics"]["particles_outside_exact"] == 0
 
 
+def test_a_fluids_open_surface_is_its_free_surface(tank_run):
+    # The top, less the strip within dx of the walls: 8 x 8 surface particles of dx^2 each.
+    open_surface = tank_run["Water"]["open_surface"]
+    assert open_surface["area"] == pytest.approx(0.64, abs=1e-12)
+    assert open_surface["mean_normal"] == pytest.approx((0.0, 0.0, 1.0), abs=1e-12)
+    assert open_surface["area_off_mean"] == 0.0
+    assert "open_surface" not in tank_run["Tank"]
+    leaking = {"Water": WATER, "Tank": TANK + " - box(0.2,-1,0.1,0.8,0.5,0.5)"}
+    with pytest.raises(bodyfit.InputError, match="fluid 'Water' is not enclosed by the walls"):
+        bodyfit.generate_bodies(leaking, DX, roles={"Water": "fluid"}, steps=1, up="+z")
+    with pytest.raises(TypeError, match="up must be None or an axis"):
+        bodyfit.generate_bodies(leaking, DX, up=3)
+
+
 def test_the_same_set_up_gives_the_commands_particles(cli, tank_run, tmp_path):
     out = tmp_path / "out"
     status, err = run_cli(cli, "generate", "--body", "Water=" + WATER, "--body", "Tank=" + TANK,
