@@ -76,6 +76,7 @@ GenerateOptions owscSetUp(const bodyfit::owsc::OwscGeometry &g, const std::strin
         options.bodies.push_back(bodySpec("Flap", asset_folder + "/owsc_flap.stl", Role::solid));
     options.domain = {domain.lower[0], domain.lower[1], domain.lower[2], domain.upper[0], domain.upper[1], domain.upper[2]};
     options.smoothing_ratio = 1.3;
+    options.up = {0.0, 1.0, 0.0}; // the case's gravity is along -y
     options.refinement = 1;
     options.steps = 500; // the case's --relax-steps
     return options;
@@ -102,6 +103,9 @@ std::string commandLineOf(const GenerateOptions &options)
         line += " --smoothing-ratio " + exact(options.smoothing_ratio);
     if (options.refinement > 0)
         line += " --refinement " + std::to_string(options.refinement);
+    for (int d = 0; d < 3; ++d)
+        if (options.up[d] != 0.0)
+            line += std::string(" --up ") + (options.up[d] > 0.0 ? "+" : "-") + char('x' + d);
     line += " --steps " + std::to_string(options.steps);
     if (options.seed != 1)
         line += " --seed " + std::to_string(options.seed);
