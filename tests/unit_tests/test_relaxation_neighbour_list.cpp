@@ -2,6 +2,7 @@
 // the cell list finds, and surface bounding leaves alone only particles it would not move.
 #include "icosphere.h"
 #include "lattice_generator.h"
+#include "particle_sorting.h"
 #include "relaxation_step.h"
 #include "triangle_mesh_shape.h"
 
@@ -97,4 +98,64 @@ TEST(SurfaceBounding, SkippingDeepParticlesMovesNoParticleDifferently)
     }
     EXPECT_GT(moved_by_bounding, 100u); // the test bounds a real surface layer
     EXPECT_GT(skipped, start.size() / 3); // and skips most of the interior
+}
+
+// Between measurements the acceleration probes the level set only where a particle may have come
+// within the kernel's reach of the surface: every particle moves exactly as with all of them
+// probed, across a reordering of the particles, and a particle left unprobed holds in Phi an upper
+// bound of its phi, below -2h.
+TEST(RelaxationAcceleration, ProbingNearTheSurfaceOnlyMovesEveryParticleAsProbingAllDoes)
+{
+    struct Run
+    {
+        std::vector<Vecd> positions;
+        std::vector<Real> phi, exact_phi;
+    };
+    const auto run = [](bool near_surface_only) {
+        PerturbedSphere sphere;
+        InnerRelation inner(sphere.body);
+        RelaxationStep relaxation(inner);
+        relaxation.probeNearSurfaceOnly(near_surface_only);
+        for (int step = 0; step < 40; ++step)
+        {
+            if (step == 20)
+            {
+                sortParticlesAlongMortonCurve(sphere.body);
+                relaxation.particlesReordered();
+            }
+            relaxation.exec();
+        }
+        relaxation.updateConfiguration();
+        relaxation.computeAcceleration();
+        Run result;
+        const BaseParticles &particles = sphere.body.particles();
+        result.positions = particles.positions();
+        result.phi = particles.getVariable<Real>("Phi");
+        for (const Vecd &p : result.positions)
+        {
+            Real phi;
+            Vecd normal;
+            LevelSet::Stencil stencil; // as the acceleration probes: the interpolation alone
+            sphere.body.shape().levelSet().probe(p, phi, normal, &stencil);
+            result.exact_phi.push_back(phi);
+        }
+        return result;
+    };
+    const Run all = run(false), near = run(true);
+    ASSERT_EQ(all.positions.size(), near.positions.size());
+    for (std::size_t i = 0; i < all.positions.size(); ++i)
+        ASSERT_EQ(all.positions[i], near.positions[i]) << "particle " << i;
+    EXPECT_EQ(all.phi, all.exact_phi);
+    const Real reach = 2.0 * 1.05; // 2h in dx
+    std::size_t unprobed = 0;
+    for (std::size_t i = 0; i < near.phi.size(); ++i)
+        if (near.phi[i] != near.exact_phi[i])
+        {
+            ++unprobed;
+            EXPECT_GE(near.phi[i], near.exact_phi[i]) << "particle " << i;
+            EXPECT_LT(near.phi[i], -reach) << "particle " << i;
+        }
+    // Of the sphere's particles (radius 6 dx) about two fifths lie deeper than 2h: most of those
+    // are left unprobed in a step once they have settled.
+    EXPECT_GT(unprobed, near.phi.size() / 5);
 }

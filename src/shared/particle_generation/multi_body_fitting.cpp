@@ -35,6 +35,8 @@ std::vector<Real> relaxTogether(const std::vector<SPHBody *> &bodies, int steps,
     RelaxationOptions no_removal;
     no_removal.close_pair_interval = 0;
     MultiBodyRelaxation relaxation(bodies, no_removal);
+    for (std::size_t k = 0; k < bodies.size(); ++k)
+        relaxation.step(k).probeNearSurfaceOnly(true);
     for (int step = 1; step <= steps; ++step)
     {
         relaxation.exec();

@@ -34,7 +34,9 @@ void placeLattices(const std::vector<SPHBody *> &bodies, const FittingSettings &
 /** Relaxes the bodies' particles together for `steps` steps. Particles are neither removed nor
  *  given other volumes: a fluid's mass stays rho0 times its volume. after_step(step) is called
  *  after every step (1, 2, ...); an exception thrown there ends the relaxation. Returns each
- *  body's time step (the same at every step), for the diagnostics of the last one. */
+ *  body's time step (the same at every step), for the diagnostics of the last one. The level set
+ *  is probed near the surfaces only (RelaxationAcceleration::probeNearSurfaceOnly): Phi and
+ *  Normal are left as the steps need them, which measureRelaxation sweeps anew. */
 std::vector<Real> relaxTogether(const std::vector<SPHBody *> &bodies, int steps,
                                 const std::function<void(int)> &after_step = {});
 } // namespace bodyfit

@@ -16,6 +16,7 @@
 #include "verlet_list.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -44,13 +45,24 @@ class RelaxationAcceleration : public LocalDynamics
             const Vecd *positions = positions_.data();
             const Real *volumes = volumes_.data();
             const Vecd point = positions[i];
-            for (const std::uint32_t *k = pairs_->firstCandidate(i), *last = pairs_->lastCandidate(i); k != last; ++k)
+            // In chunks: first the candidates within the cut-off, gathered without a branch (a third
+            // of them lie beyond it, in no order a branch predicts), then their sums, in order.
+            constexpr std::size_t chunk = 64;
+            std::uint32_t within[chunk];
+            for (const std::uint32_t *k = pairs_->firstCandidate(i), *last = pairs_->lastCandidate(i); k != last;)
             {
-                const Vecd displacement = point - positions[*k];
-                const Real distance_squared = displacement.squaredNorm();
-                if (distance_squared < cutoff_squared_ && distance_squared > 0.0)
+                const std::uint32_t *end = last - k > std::ptrdiff_t(chunk) ? k + chunk : last;
+                std::size_t count = 0;
+                for (; k != end; ++k)
                 {
-                    const Real distance = std::sqrt(distance_squared), volume = volumes[*k];
+                    const Real distance_squared = (point - positions[*k]).squaredNorm();
+                    within[count] = *k;
+                    count += (distance_squared < cutoff_squared_) & (distance_squared > 0.0);
+                }
+                for (std::size_t n = 0; n < count; ++n)
+                {
+                    const Vecd displacement = point - positions[within[n]];
+                    const Real distance = std::sqrt(displacement.squaredNorm()), volume = volumes[within[n]];
                     sum += (volume * kernel_.dWOverR(distance)) * displacement;
                     if (repulsion_.acts(distance))
                         repulsion += (volume * repulsion_.magnitude(distance) / distance) * displacement;
@@ -80,12 +92,27 @@ class RelaxationAcceleration : public LocalDynamics
         }
         kernel_gradient_sum_[i] = sum;
         sum -= repulsion;
+        if (!probed_phi_.empty())
+        {
+            const Real bound = probed_phi_[i] + 3.0 * (positions_[i] - probed_at_[i]).norm();
+            if (near_surface_only_ && bound < -cutoff_)
+            {
+                phi_[i] = bound; // no level-set term this deep
+                acceleration_[i] = -2.0 * sum;
+                return;
+            }
+        }
         Real phi;
         Vecd normal;
         LevelSet::Stencil stencil;
         level_set_.probe(positions_[i], phi, normal, &stencil);
         phi_[i] = phi;
         normal_[i] = normal;
+        if (!probed_phi_.empty())
+        {
+            probed_phi_[i] = phi;
+            probed_at_[i] = positions_[i];
+        }
         if (level_set_correction_ && phi > -cutoff_ && !beyondSurfaceIsFilled(positions_[i], phi, normal))
             sum += missing_neighbours_->at(stencil, phi, normal);
         acceleration_[i] = -2.0 * sum;
@@ -107,6 +134,26 @@ class RelaxationAcceleration : public LocalDynamics
         {
             contact_volumes_.push_back(&other->particles().volumes());
             contact_level_sets_.push_back(other->hasShape() ? &other->shape().levelSet() : nullptr);
+        }
+    }
+
+    /** From the next sweep on, probe the level set only for the particles that may have come
+     *  within the kernel's reach of the surface since their last probe: the level set changes by
+     *  at most 3 times the distance moved, as SurfaceBounding::skipDeepParticles takes it. A
+     *  deeper particle's Phi is then an upper bound of its phi, below -2h, and its Normal that of
+     *  its last probe; what a step reads of them (the level-set term beyond -2h, the held
+     *  particles at -dx/2, bounding's deep particles, the interior residual's phi < -2h) is the
+     *  same for both, so the particles move exactly as with every particle probed. The bound
+     *  holds between any two points, so particles reordered or removed since keep it valid. Off
+     *  (the default): every particle is probed, and Phi and Normal are exact, as a measurement
+     *  needs. */
+    void probeNearSurfaceOnly(bool on) { near_surface_only_ = on; }
+    void setupDynamics(Real)
+    {
+        if (near_surface_only_ && probed_phi_.size() != particles_.size()) // a first sweep, or particles removed
+        {
+            probed_phi_.assign(particles_.size(), std::numeric_limits<Real>::infinity());
+            probed_at_.assign(particles_.size(), Vecd::Zero());
         }
     }
 
@@ -150,6 +197,9 @@ class RelaxationAcceleration : public LocalDynamics
     ParticleVariable<Vecd> &acceleration_;
     ParticleVariable<Real> &phi_;
     ParticleVariable<Vecd> &normal_;
+    bool near_surface_only_ = false;
+    std::vector<Real> probed_phi_; // each particle's phi at its last probe, where probeNearSurfaceOnly tracks them
+    std::vector<Vecd> probed_at_;  // and where it was then
 };
 
 /** A particle that surface bounding holds (on phi = -dx/2, or in the middle of a part thinner

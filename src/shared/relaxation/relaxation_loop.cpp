@@ -73,7 +73,9 @@ RelaxationResult relaxToEquilibrium(RelaxationStep &relaxation, InnerRelation &i
     const auto measure = [&](int step, Real last_time_step) {
         const LastStepMotion motion = measureLastStepMotion(body.particles(), last_time_step);
         relaxation.updateConfiguration();
+        relaxation.probeNearSurfaceOnly(false); // the diagnostics read every particle's phi
         relaxation.computeAcceleration();
+        relaxation.probeNearSurfaceOnly(true);
         swept = true;
         Timer timer;
         history.add(measureSweptConfiguration(inner, relaxation.neighbourList(), step, motion));

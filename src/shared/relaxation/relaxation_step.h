@@ -59,6 +59,8 @@ class RelaxationStep
             pairs_->invalidate();
         phi_before_move_ = false;
     }
+    /** See RelaxationAcceleration::probeNearSurfaceOnly: for the steps between measurements. */
+    void probeNearSurfaceOnly(bool on) { acceleration_.probeNearSurfaceOnly(on); }
     /** See RelaxationAcceleration::setContact. */
     void setContact(ContactRelation &contact) { acceleration_.setContact(contact); }
     /** Mean interior consistency residual of the configuration the last step started from. */
