@@ -47,11 +47,11 @@ class RelaxationAcceleration : public LocalDynamics
             const Vecd point = positions[i];
             // In chunks: first the candidates within the cut-off, gathered without a branch (a third
             // of them lie beyond it, in no order a branch predicts), then their sums, in order.
-            constexpr std::size_t chunk = 64;
+            constexpr std::ptrdiff_t chunk = 64;
             std::uint32_t within[chunk];
             for (const std::uint32_t *k = pairs_->firstCandidate(i), *last = pairs_->lastCandidate(i); k != last;)
             {
-                const std::uint32_t *end = last - k > std::ptrdiff_t(chunk) ? k + chunk : last;
+                const std::uint32_t *end = last - k > chunk ? k + chunk : last;
                 std::size_t count = 0;
                 for (; k != end; ++k)
                 {
