@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -167,9 +168,19 @@ void OwscCommandLine::checkCaseOptions()
     }
     // Every run to resume has its restart file, before the first one runs.
     for (const InitialParticles kind : o.initial)
-        if (s.resume && !o.fluid.dry_run && !std::filesystem::exists(o.runFiles(name_, kind, s).restart))
-            throw InputError("--resume: there is no restart file '" + o.runFiles(name_, kind, s).restart + "' of the " +
-                             nameOf(kind) + " run (--restart-interval writes it)");
+    {
+        if (!s.resume || o.fluid.dry_run)
+            continue;
+        const std::string restart = o.runFiles(name_, kind, s).restart;
+        std::error_code error; // a name too long, a folder not searchable: said, not thrown as filesystem_error
+        const bool there = std::filesystem::exists(restart, error);
+        if (error)
+            throw InputError("--resume: cannot look for the restart file '" + restart + "' of the " + nameOf(kind) +
+                             " run: " + error.message());
+        if (!there)
+            throw InputError("--resume: there is no restart file '" + restart + "' of the " + nameOf(kind) +
+                             " run (--restart-interval writes it)");
+    }
 }
 
 RunSettings strokeSettings(const OwscCaseOptions &options, const OwscGeometry &geometry)

@@ -38,6 +38,12 @@ owsc_2d_refusal(negative_picture_time "error: --picture-time must be finite and 
 owsc_2d_refusal(stray_argument "error: too many positional options" stray)
 owsc_2d_refusal(negative_seed "error: --seed must be a whole number >= 0" --seed -1)
 owsc_2d_refusal(resume_without_restart "error: --resume: there is no restart file .*test_2d_owsc_lattice.restart" --resume)
+# A restart file whose name the system refuses (a folder name over 255 bytes) is a message, not a crash.
+string(REPEAT "x" 300 too_long_name)
+add_test(NAME owsc_2d_refuses_resume_from_a_name_too_long
+         COMMAND test_2d_owsc --resume --output ${CMAKE_CURRENT_BINARY_DIR}/${too_long_name})
+set_tests_properties(owsc_2d_refuses_resume_from_a_name_too_long PROPERTIES LABELS "case;fluid"
+                     PASS_REGULAR_EXPRESSION "error: --resume: cannot look for the restart file .* of the lattice run: File name too long")
 # Fitted particles: a run that made them resumes; they are remade when made otherwise (more
 # relaxation steps) and refused when changed; an edited wave calibration is refused.
 add_test(NAME owsc_2d_fitted_particles_and_calibration COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_fitted_particles.sh
