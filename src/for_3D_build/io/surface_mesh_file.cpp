@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <fstream>
 #include <filesystem>
+#include <system_error>
 #include <iterator>
 #include <string>
 
@@ -102,8 +103,9 @@ void requireShortObjVertexLines(const std::string &path)
 
 SurfaceMesh readObjThroughSimbody(const std::string &path)
 {
-    if (!std::filesystem::exists(path))
-        throw InputError("mesh file '" + path + "' does not exist");
+    std::error_code error; // a name too long, a folder not searchable: said, not thrown
+    if (!std::filesystem::exists(path, error))
+        throw InputError("mesh file '" + path + "' " + (error ? "cannot be looked up: " + error.message() : "does not exist"));
     requireShortObjVertexLines(path);
     SimTK::PolygonalMesh polygons;
     try

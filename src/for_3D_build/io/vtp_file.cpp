@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -233,8 +234,9 @@ void addPiece(const Piece &piece, SurfaceMesh &mesh, const XmlScanner &scanner)
 
 SurfaceMesh readVtpFile(const std::string &path)
 {
-    if (!std::filesystem::exists(path))
-        throw InputError("mesh file '" + path + "' does not exist");
+    std::error_code error; // a name too long, a folder not searchable: said, not thrown
+    if (!std::filesystem::exists(path, error))
+        throw InputError("mesh file '" + path + "' " + (error ? "cannot be looked up: " + error.message() : "does not exist"));
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw InputError("cannot open mesh file '" + path + "'");

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <iomanip>
 #include <iterator>
@@ -64,8 +65,9 @@ bool fitOrReload(const std::vector<SPHBody *> &bodies, const std::string &folder
             throw InputError("body '" + body->name() + "' has no shape to fit particles to");
     const std::string key_path = folder + "/fitting.txt", key = fittingKey(bodies, fitting, set_up);
     bool whole = !fitting.regenerate && fileText(key_path) == key;
+    std::error_code error; // a file that cannot be looked up is not there
     for (const SPHBody *body : bodies)
-        whole = whole && std::filesystem::exists(reloadPath(folder, *body));
+        whole = whole && std::filesystem::exists(reloadPath(folder, *body), error);
     if (!whole)
     {
         createDirectories(folder);
