@@ -67,19 +67,19 @@ void printDryRun(std::ostream &out, const GenerateOptions &options, const MeshFa
     summaryLine(out, "surface area", formatG(mesh.surface_area));
     summaryLine(out, "dx", formatG(options.dx));
     summaryLine(out, "expected particles", formatG(std::round(estimate.expected_particles), 15) +
-                                        "  (enclosed volume / dx^3 = " + formatG(estimate.expected_particles) + ")");
+                                               "  (enclosed volume / dx^3 = " + formatG(estimate.expected_particles) + ")");
     summaryLine(out, "lattice cells in the box", formatG(estimate.lattice_cells) + "  (the most particles there can be)");
     summaryLine(out, "level-set spacing", formatG(options.dx / options.refinement) + "  (dx / " +
-                                       std::to_string(options.refinement) + ")");
+                                              std::to_string(options.refinement) + ")");
     summaryLine(out, "estimated peak memory",
-         formatBytes(estimate.peakBytes()) + "  (the mesh as read " + formatBytes(estimate.mesh_bytes) + ", particles " +
-             formatBytes(estimate.particle_bytes) + " at " + formatG(relaxationBytesPerParticle(smoothingRatioOf(options)), 4) + " B each, level set " +
-             formatBytes(estimate.level_set_bytes) + ")");
+                formatBytes(estimate.peakBytes()) + "  (the mesh as read " + formatBytes(estimate.mesh_bytes) + ", particles " +
+                    formatBytes(estimate.particle_bytes) + " at " + formatG(relaxationBytesPerParticle(smoothingRatioOf(options)), 4) + " B each, level set " +
+                    formatBytes(estimate.level_set_bytes) + ")");
     summaryLine(out, "memory available", formatBytes(availableMemoryBytes()));
     summaryLine(out, "relaxation steps", options.tolerance > 0.0
-                                      ? "until the interior residual < " + formatG(options.tolerance) + ", at most " +
-                                            std::to_string(tolerance_step_limit)
-                                      : std::to_string(options.steps));
+                                             ? "until the interior residual < " + formatG(options.tolerance) + ", at most " +
+                                                   std::to_string(tolerance_step_limit)
+                                             : std::to_string(options.steps));
     summaryLine(out, "reading the mesh took", formatG(read_seconds, 3) + " s");
     if (estimate.expected_particles < 1.0)
         out << "  warning: dx is larger than the body: no lattice cell centre may fall inside it\n";
@@ -211,7 +211,7 @@ void printSummary(std::ostream &out, const RunRecord &run, const std::string &fo
     summaryLine(out, "dx", formatG(run.options->dx));
     if (run.options->tolerance > 0.0)
         summaryLine(out, "tolerance", formatG(run.options->tolerance) +
-                                   (run.converged ? "  (reached)" : "  (not reached in the step limit)"));
+                                          (run.converged ? "  (reached)" : "  (not reached in the step limit)"));
     summaryLine(out, "threads", std::to_string(run.threads));
     const double steps = run.steps_run;
     printRunSummary(out,

@@ -28,7 +28,7 @@ void printPlan(std::ostream &out, const BodySetPlan &plan)
     for (const MeshFacts &mesh : plan.meshes)
     {
         summaryLine(out, "mesh", mesh.path + ": " + std::to_string(mesh.triangles) + " triangles, enclosed volume " +
-                              formatG(mesh.enclosed_volume));
+                                     formatG(mesh.enclosed_volume));
         for (const auto &warning : mesh.warnings)
             summaryLine(out, "mesh warning", warning);
     }
@@ -53,14 +53,14 @@ void printDryRun(std::ostream &out, const BodySetPlan &plan, int threads)
         particles += body.expected_particles;
     summaryLine(out, "expected particles", formatG(std::round(particles), 15));
     summaryLine(out, "estimated peak memory", formatBytes(plan.peakBytes()) + "  (the meshes as read " +
-                                           formatBytes(plan.mesh_bytes) + ", particles " +
-                                           formatBytes(plan.particleBytes()) + ", level sets " +
-                                           formatBytes(plan.levelSetBytes()) + ")");
+                                                  formatBytes(plan.mesh_bytes) + ", particles " +
+                                                  formatBytes(plan.particleBytes()) + ", level sets " +
+                                                  formatBytes(plan.levelSetBytes()) + ")");
     summaryLine(out, "memory available", formatBytes(availableMemoryBytes()));
     summaryLine(out, "relaxation steps", std::to_string(plan.options.steps));
     summaryLine(out, "estimated relaxation time", formatDuration(plan.relaxationSeconds(threads)) + "  (at about " +
-                                               formatG(plan.relaxationRate(threads), 2) + " particle-steps/s on " +
-                                               std::to_string(threads) + " threads)");
+                                                      formatG(plan.relaxationRate(threads), 2) + " particle-steps/s on " +
+                                                      std::to_string(threads) + " threads)");
     summaryLine(out, "reading the meshes took", formatG(plan.read_seconds, 3) + " s");
 }
 
@@ -147,10 +147,7 @@ void writeSummaryJson(const std::string &path, const FittedBodySet &run, const W
         json.beginObject();
         json.member("body", open.body);
         json.member("area", open.area);
-        json.key("mean_normal").beginArray();
-        for (int d = 0; d < Dimensions; ++d)
-            json.value(double(open.mean_normal[d]));
-        json.endArray();
+        jsonVector(json, "mean_normal", open.mean_normal);
         json.member("area_off_mean", open.area_off_mean);
         json.endObject();
     }
@@ -249,7 +246,7 @@ void printSummary(std::ostream &out, const FittedBodySet &run, const WrittenSet 
     summaryLine(out, "level sets [s]", formatG(run.level_set_seconds, 3));
     summaryLine(out, "relaxation [s]", formatG(run.relaxation_seconds, 3));
     summaryLine(out, "particle-steps per second",
-         formatG(run.relaxation_seconds > 0 ? double(total) * run.plan.options.steps / run.relaxation_seconds : 0.0, 3));
+                formatG(run.relaxation_seconds > 0 ? double(total) * run.plan.options.steps / run.relaxation_seconds : 0.0, 3));
     summaryLine(out, "total [s]", formatG(written.total_seconds, 3));
     summaryLine(out, "estimated peak memory", formatBytes(run.plan.peakBytes()));
     summaryLine(out, "peak resident memory", formatBytes(double(peakResidentMemoryBytes())));
