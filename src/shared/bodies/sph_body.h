@@ -54,6 +54,8 @@ class SPHBody
 
     void setMaterial(std::shared_ptr<const Material> material) { material_ = std::move(material); }
     bool hasMaterial() const { return material_ != nullptr; }
+    /** The material as shared, so that another body can be of the same one; null if none. */
+    std::shared_ptr<const Material> sharedMaterial() const { return material_; }
     /** The material as the kind a dynamics class needs; InputError naming the body otherwise. */
     template <class MaterialType>
     const MaterialType &material() const

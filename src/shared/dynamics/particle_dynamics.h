@@ -122,8 +122,17 @@ class Dynamics1Level : public LocalDynamicsType
 
     void exec(Real dt = 0.0)
     {
+        exec(dt, [] {});
+    }
+    /** The same with before_interaction() between the initialization and the interaction: what
+     *  the neighbours derived from these particles take from them there (a fluid's mirror image
+     *  in a symmetry plane). */
+    template <class Function>
+    void exec(Real dt, const Function &before_interaction)
+    {
         this->setupDynamics(dt);
         forEachParticleOf(*this, [&](std::size_t i) { this->initialization(i, dt); });
+        before_interaction();
         forEachParticleOf(*this, [&](std::size_t i) { this->interaction(i, dt); });
         forEachParticleOf(*this, [&](std::size_t i) { this->update(i, dt); });
     }

@@ -3,6 +3,7 @@
 #include "fluid_input_checks.h"
 #include "lattice_gradient_consistency.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace bodyfit
@@ -46,10 +47,30 @@ void FluidTimeStepper::setGradientScale(Real scale)
     density_relaxation_.setGradientScale(scale);
 }
 
+void FluidTimeStepper::addMirror(FluidMirror &mirror)
+{
+    if (&mirror.fluid() != &fluid_)
+        throw InputError("the stepper of fluid '" + fluid_.name() + "' was given the mirror of '" + mirror.fluid().name() + "'");
+    const auto &contacts = complex_.contact().contactBodies();
+    if (std::find(contacts.begin(), contacts.end(), &mirror.images()) == contacts.end())
+        throw InputError("fluid '" + fluid_.name() + "': its mirror image '" + mirror.images().name() +
+                         "' is not among the bodies of its contact relation, so no term would see it");
+    mirrors_.push_back(&mirror);
+    mirror.selectImages();
+}
+
 void FluidTimeStepper::rebuildNeighbourLists()
 {
     complex_.update();
+    for (FluidMirror *mirror : mirrors_)
+        mirror->selectImages();
     ++statistics_.list_builds;
+}
+
+void FluidTimeStepper::updateMirrors()
+{
+    for (FluidMirror *mirror : mirrors_)
+        mirror->update();
 }
 
 void FluidTimeStepper::advanceTo(Real end_time)
@@ -73,11 +94,14 @@ void FluidTimeStepper::advanceTo(Real end_time)
         charge(shares.time_steps);
         if (skin <= 0.0 || fluid_.neighboursNeedRebuild())
             rebuildNeighbourLists();
+        else
+            updateMirrors();
         charge(shares.neighbour_lists);
         const Real advection_dt = std::min(advection_step_.exec(), end_time - time_);
         charge(shares.time_steps);
         gravity_.exec();
         density_summation_.exec();
+        updateMirrors(); // the images' volumes, for the viscous and transport terms
         charge(shares.density_summation);
         if (arrangement_consistency_)
             setGradientScale(1.0 / arrangement_consistency_->exec());
@@ -103,9 +127,10 @@ void FluidTimeStepper::advanceTo(Real end_time)
             if (skin > 0.0 && 2.0 * acoustic_step_.largestSpeed() * dt > fluid_.neighbourMoveAllowance())
                 rebuildNeighbourLists();
             charge(shares.neighbour_lists);
-            pressure_relaxation_.exec(dt);
+            const auto update_mirrors = [this] { updateMirrors(); };
+            pressure_relaxation_.exec(dt, update_mirrors);
             charge(shares.pressure_relaxation);
-            density_relaxation_.exec(dt);
+            density_relaxation_.exec(dt, update_mirrors);
             charge(shares.density_relaxation);
             relaxation_time += dt;
             time_ += dt;
@@ -116,10 +141,13 @@ void FluidTimeStepper::advanceTo(Real end_time)
         if (options_.sort_every > 0 && statistics_.advection_steps % options_.sort_every == 0)
         {
             fluid_.sortParticlesByCell();
+            for (FluidMirror *mirror : mirrors_)
+                mirror->selectImages();
             ++statistics_.list_builds;
         }
         charge(shares.neighbour_lists);
     }
+    updateMirrors(); // what observers read of the images is the fluid's state now
     statistics_.seconds += std::chrono::duration<double>(Clock::now() - start).count();
 }
 } // namespace bodyfit

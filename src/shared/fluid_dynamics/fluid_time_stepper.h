@@ -13,6 +13,7 @@
 #include "density_relaxation.h"
 #include "density_summation.h"
 #include "fluid_health_check.h"
+#include "fluid_mirror.h"
 #include "fluid_time_step.h"
 #include "gravity_acceleration.h"
 #include "pressure_relaxation.h"
@@ -89,6 +90,12 @@ class FluidTimeStepper
      *  there (and rebuild their own cell-linked lists). */
     void addAcousticStepAction(std::function<void(Real, Real)> action) { acoustic_actions_.push_back(std::move(action)); }
 
+    /** A mirror image of the fluid in a symmetry plane, whose images body is among the fluid's
+     *  contact bodies: its images are chosen again at every rebuild of the fluid's lists and take
+     *  their sources' state before every sweep that reads them, and at the end of advanceTo.
+     *  InputError for the mirror of another body, or one whose images the fluid does not see. */
+    void addMirror(FluidMirror &mirror);
+
     /** Advances to end_time; throws std::runtime_error naming step, time and particle when the
      *  fluid breaks down. */
     void advanceTo(Real end_time);
@@ -113,6 +120,7 @@ class FluidTimeStepper
 
   private:
     void rebuildNeighbourLists();
+    void updateMirrors();
     void setGradientScale(Real scale);
 
     ComplexRelation &complex_;
@@ -130,6 +138,7 @@ class FluidTimeStepper
     std::unique_ptr<InteractionDynamics<ViscousAcceleration>> viscous_;
     std::unique_ptr<InteractionWithUpdate<TransportVelocityCorrection>> transport_;
     std::vector<std::function<void(Real, Real)>> advection_actions_, acoustic_actions_;
+    std::vector<FluidMirror *> mirrors_;
     Real time_ = 0.0;
     FluidStepStatistics statistics_;
 };

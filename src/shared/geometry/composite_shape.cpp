@@ -18,8 +18,17 @@ CompositeShape &CompositeShape::subtract(std::shared_ptr<const Shape> shape)
     return *this;
 }
 
+CompositeShape &CompositeShape::intersect(std::shared_ptr<const Shape> shape)
+{
+    intersected_.push_back(std::move(shape));
+    return *this;
+}
+
 bool CompositeShape::contains(const Vecd &point) const
 {
+    for (const auto &shape : intersected_)
+        if (!shape->contains(point))
+            return false;
     for (const auto &shape : subtracted_)
         if (shape->contains(point))
             return false;
@@ -67,7 +76,26 @@ Real CompositeShape::signedDistanceAndNormalWithin(const Vecd &point, Real max_d
             normal = -shape_normal;
         }
     }
+    for (const auto &shape : intersected_)
+    {
+        const Real d = shape->signedDistanceAndNormalWithin(point, max_distance, shape_normal);
+        if (d > distance)
+        {
+            distance = d;
+            normal = shape_normal;
+        }
+    }
     return distance;
+}
+
+BoundingBox CompositeShape::clipped(BoundingBox box) const
+{
+    for (const auto &shape : intersected_)
+    {
+        const BoundingBox clip = shape->boundingBox();
+        box.lower = box.lower.cwiseMax(clip.lower), box.upper = box.upper.cwiseMin(clip.upper);
+    }
+    return box;
 }
 
 BoundingBox CompositeShape::boundingBox() const
@@ -75,15 +103,16 @@ BoundingBox CompositeShape::boundingBox() const
     BoundingBox box;
     for (const auto &shape : added_)
         box.add(shape->boundingBox());
-    return box;
+    return clipped(box);
 }
 std::vector<BoundingBox> CompositeShape::partBoxes() const
 {
     std::vector<BoundingBox> boxes;
     for (const auto &shape : added_)
     {
-        const std::vector<BoundingBox> parts = shape->partBoxes();
-        boxes.insert(boxes.end(), parts.begin(), parts.end());
+        for (const BoundingBox &part : shape->partBoxes())
+            if (const BoundingBox clipped_part = clipped(part); !clipped_part.isEmpty())
+                boxes.push_back(clipped_part);
     }
     return boxes;
 }

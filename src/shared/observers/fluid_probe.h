@@ -12,6 +12,7 @@
 #include "particle_dynamics.h"
 
 #include <string>
+#include <vector>
 
 namespace bodyfit
 {
@@ -19,28 +20,36 @@ template <typename DataType>
 class FluidProbe : public LocalDynamics
 {
   public:
-    /** observer_to_fluid: the observer body's contact relation; its first contact body is the
-     *  fluid read from, which must have the variable. */
+    /** observer_to_fluid: the observer body's contact relation; its contact bodies are the fluid
+     *  read from (and its mirror image in a symmetry plane, if any), each of which must have the
+     *  variable. */
     FluidProbe(ContactRelation &observer_to_fluid, const std::string &variable_name)
         : LocalDynamics(observer_to_fluid.body()), contact_(observer_to_fluid),
           kernel_(requireFluid(observer_to_fluid).kernel()),
-          fluid_volume_(observer_to_fluid.contactBody(0).particles().volumes()),
-          fluid_value_(observer_to_fluid.contactBody(0).particles().template getVariable<DataType>(
-              variable_name, "FluidProbe")),
           value_(particles_.template registerVariable<DataType>(resultName(variable_name), zero())),
           weight_(particles_.template registerVariable<Real>("ProbeWeight", 0.0))
     {
+        for (SPHBody *fluid : observer_to_fluid.contactBodies())
+        {
+            fluid_volume_.push_back(&fluid->particles().volumes());
+            fluid_value_.push_back(&fluid->particles().template getVariable<DataType>(variable_name, "FluidProbe"));
+        }
     }
 
     void interaction(std::size_t i, Real)
     {
         DataType sum = zero();
         Real weight = 0.0;
-        contact_.forEachNeighbor(0, i, [&](std::size_t j, const Vecd &, Real r) {
-            const Real w = kernel_.W(r) * fluid_volume_[j];
-            sum += w * fluid_value_[j];
-            weight += w;
-        });
+        for (std::size_t k = 0; k < fluid_value_.size(); ++k)
+        {
+            const ParticleVariable<Real> &volume = *fluid_volume_[k];
+            const ParticleVariable<DataType> &value = *fluid_value_[k];
+            contact_.forEachNeighbor(k, i, [&](std::size_t j, const Vecd &, Real r) {
+                const Real w = kernel_.W(r) * volume[j];
+                sum += w * value[j];
+                weight += w;
+            });
+        }
         value_[i] = weight > 0.0 ? DataType(sum / weight) : zero();
         weight_[i] = weight;
     }
@@ -72,8 +81,8 @@ class FluidProbe : public LocalDynamics
 
     ContactRelation &contact_;
     const WendlandC2Kernel kernel_;
-    const ParticleVariable<Real> &fluid_volume_;
-    const ParticleVariable<DataType> &fluid_value_;
+    std::vector<const ParticleVariable<Real> *> fluid_volume_;
+    std::vector<const ParticleVariable<DataType> *> fluid_value_;
     ParticleVariable<DataType> &value_;
     ParticleVariable<Real> &weight_;
 };

@@ -3,12 +3,14 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace bodyfit
 {
-FreeSurfaceElevation::FreeSurfaceElevation(SPHBody &fluid, const Vecd &point, int up_axis)
-    : fluid_(fluid), point_(point), up_(up_axis)
+FreeSurfaceElevation::FreeSurfaceElevation(SPHBody &fluid, const Vecd &point, int up_axis, std::vector<SPHBody *> images)
+    : fluid_(fluid), bodies_(std::move(images)), point_(point), up_(up_axis)
 {
+    bodies_.insert(bodies_.begin(), &fluid);
     if (up_axis < 0 || up_axis >= Dimensions)
         throw InputError("wave probe on body '" + fluid.name() + "': the up axis " + std::to_string(up_axis) +
                          " is not one of the " + std::to_string(Dimensions) + " axes");
@@ -17,31 +19,35 @@ FreeSurfaceElevation::FreeSurfaceElevation(SPHBody &fluid, const Vecd &point, in
 Real FreeSurfaceElevation::kernelSum(const Vecd &point) const
 {
     const WendlandC2Kernel &kernel = fluid_.kernel();
-    const ParticleVariable<Real> &volumes = fluid_.particles().volumes();
-    const bool has_mass = fluid_.particles().hasVariable<Real>("Mass") && fluid_.particles().hasVariable<Real>("Density");
-    const ParticleVariable<Real> *mass = has_mass ? &fluid_.particles().getVariable<Real>("Mass") : nullptr;
-    const ParticleVariable<Real> *rho = has_mass ? &fluid_.particles().getVariable<Real>("Density") : nullptr;
     Real sum = 0.0;
-    fluid_.cellLinkedList().forEachNeighbor(point, std::size_t(-1), [&](std::size_t j, const Vecd &, Real distance) {
-        // The current volume m/rho where the fluid carries them; the lattice volume otherwise.
-        sum += (has_mass ? (*mass)[j] / (*rho)[j] : volumes[j]) * kernel.W(distance);
-    });
+    for (const SPHBody *body : bodies_)
+    {
+        const BaseParticles &particles = body->particles();
+        const ParticleVariable<Real> &volumes = particles.volumes();
+        const bool has_mass = particles.hasVariable<Real>("Mass") && particles.hasVariable<Real>("Density");
+        const ParticleVariable<Real> *mass = has_mass ? &particles.getVariable<Real>("Mass") : nullptr;
+        const ParticleVariable<Real> *rho = has_mass ? &particles.getVariable<Real>("Density") : nullptr;
+        body->cellLinkedList().forEachNeighbor(point, std::size_t(-1), [&](std::size_t j, const Vecd &, Real distance) {
+            // The current volume m/rho where the fluid carries them; the lattice volume otherwise.
+            sum += (has_mass ? (*mass)[j] / (*rho)[j] : volumes[j]) * kernel.W(distance);
+        });
+    }
     return sum;
 }
 
 Real FreeSurfaceElevation::measure() const
 {
-    const auto &positions = fluid_.particles().positions();
     const Real reach = fluid_.kernel().cutoffRadius();
     // The top particle within the kernel's reach of the line bounds the search from above.
     Real top = std::numeric_limits<Real>::lowest();
-    for (std::size_t j = 0; j < positions.size(); ++j)
-    {
-        Vecd offset = positions[j] - point_;
-        offset[up_] = 0.0;
-        if (offset.squaredNorm() < reach * reach)
-            top = std::max(top, positions[j][up_]);
-    }
+    for (const SPHBody *body : bodies_)
+        for (const Vecd &position : body->particles().positions())
+        {
+            Vecd offset = position - point_;
+            offset[up_] = 0.0;
+            if (offset.squaredNorm() < reach * reach)
+                top = std::max(top, position[up_]);
+        }
     if (top == std::numeric_limits<Real>::lowest())
         return std::numeric_limits<Real>::quiet_NaN();
 

@@ -9,14 +9,17 @@
 
 #include "sph_body.h"
 
+#include <vector>
+
 namespace bodyfit
 {
 class FreeSurfaceElevation
 {
   public:
     /** The line through `point` along `up_axis` (the last axis unless told); the point's own
-     *  coordinate on that axis is ignored. Throws InputError for an axis out of range. */
-    FreeSurfaceElevation(SPHBody &fluid, const Vecd &point, int up_axis = Dimensions - 1);
+     *  coordinate on that axis is ignored. `images`: the fluid's mirror images (FluidMirror),
+     *  whose particles count as the fluid's. Throws InputError for an axis out of range. */
+    FreeSurfaceElevation(SPHBody &fluid, const Vecd &point, int up_axis = Dimensions - 1, std::vector<SPHBody *> images = {});
 
     /** The elevation (coordinate on the up axis); NaN when no fluid is within the kernel's reach
      *  of the line. */
@@ -26,6 +29,7 @@ class FreeSurfaceElevation
 
   private:
     SPHBody &fluid_;
+    std::vector<SPHBody *> bodies_; // the fluid, then its images
     Vecd point_;
     int up_;
 };

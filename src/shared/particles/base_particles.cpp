@@ -1,6 +1,8 @@
 #include "base_particles.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace bodyfit
 {
@@ -58,6 +60,22 @@ void BaseParticles::reorder(const std::vector<std::size_t> &new_to_old)
 {
     if (new_to_old.size() > number_of_particles_)
         throw std::logic_error("reorder: more new particles than old ones");
+    forEachRegistry([&](auto &reg) { reorderVariables(reg, new_to_old); });
+    number_of_particles_ = new_to_old.size();
+    ++ordering_;
+}
+
+void BaseParticles::appendCopies(const std::vector<std::size_t> &sources)
+{
+    std::vector<std::size_t> new_to_old(number_of_particles_ + sources.size());
+    for (std::size_t k = 0; k < number_of_particles_; ++k)
+        new_to_old[k] = k;
+    for (std::size_t k = 0; k < sources.size(); ++k)
+    {
+        if (sources[k] >= number_of_particles_)
+            throw std::logic_error("appendCopies: no particle " + std::to_string(sources[k]));
+        new_to_old[number_of_particles_ + k] = sources[k];
+    }
     forEachRegistry([&](auto &reg) { reorderVariables(reg, new_to_old); });
     number_of_particles_ = new_to_old.size();
     ++ordering_;

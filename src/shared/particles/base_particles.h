@@ -69,6 +69,9 @@ class BaseParticles
     /** Permutes or thins out every variable: particle k takes the values of old particle
      *  new_to_old[k]; old particles not listed are removed. Counts as a new ordering. */
     void reorder(const std::vector<std::size_t> &new_to_old);
+    /** Appends a copy of each listed particle (every variable), in the order listed. Counts as a
+     *  new ordering. */
+    void appendCopies(const std::vector<std::size_t> &sources);
     /** Increases whenever the particles are reordered, removed or resized, so that lists of
      *  particle indices (body parts) know when to look again. */
     std::size_t ordering() const { return ordering_; }
