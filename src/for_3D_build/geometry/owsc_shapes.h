@@ -3,7 +3,9 @@
 // owsc_base.stl; made by assets/generators/make_owsc_stl) combined with boxes: the walls are the
 // layer 4 dx thick around the tank's space (ShellShape), open at the top; the water is the tank's
 // space below the still-water level and in front of the piston, less the flap and the block its
-// hinge stands on.
+// hinge stands on. The half tank's bodies are clipped to its half: the water at the centre
+// plane, the solids a wall's thickness beyond it, where their particles are made the images of
+// those in front of it (mirrorSolidAcross).
 #pragma once
 
 #include "asset_path.h"
@@ -34,7 +36,17 @@ struct OwscShapes
         (below ? upper : lower)[axis] = at;
         return std::make_shared<BoxShape>(name, lower, upper);
     }
-    std::shared_ptr<const Shape> flapShape() const { return asset("flap"); }
+    /** The shape, or in the half tank the part of it in front of `behind` the centre plane. */
+    std::shared_ptr<const Shape> clipped(const std::string &name, std::shared_ptr<const Shape> shape, Real behind) const
+    {
+        if (!g.half)
+            return shape;
+        auto part = std::make_shared<CompositeShape>(name);
+        part->add(std::move(shape));
+        part->intersect(halfSpace("HalfTank", 2, g.centrePlane().at - behind, false));
+        return part;
+    }
+    std::shared_ptr<const Shape> flapShape() const { return clipped("Flap", asset("flap"), g.wall); }
     std::shared_ptr<const Shape> waterShape() const
     {
         auto water = std::make_shared<CompositeShape>("Water");
@@ -48,6 +60,8 @@ struct OwscShapes
             water->subtract(std::make_shared<BoxShape>("HingeBlock", Vecd(g.flap_front, g.base_bottom - g.dx, z0),
                                                        Vecd(g.flap_front + g.flap_thickness, g.hinge_y, z0 + g.flap_width)));
         }
+        if (g.half)
+            water->intersect(halfSpace("HalfTank", 2, g.centrePlane().at, false));
         return water;
     }
     std::shared_ptr<const Shape> tankShape() const
@@ -56,15 +70,16 @@ struct OwscShapes
         walls->add(std::make_shared<ShellShape>("WallLayer", asset("tank_space"), g.wall));
         walls->subtract(halfSpace("AboveTank", 1, g.height, false));
         if (!g.flap)
-            return walls;
+            return clipped("Walls", walls, g.wall);
         auto tank = std::make_shared<CompositeShape>("Tank");
         tank->add(walls);
         tank->add(asset("base"));
-        return tank;
+        return clipped("Tank", tank, g.wall);
     }
     std::shared_ptr<const Shape> pistonShape() const
     {
-        return std::make_shared<BoxShape>("Piston", Vecd(g.piston_x - g.wall, 0.0, 0.0), Vecd(g.piston_x, g.height, g.tank_width));
+        const Real z0 = g.half ? g.centrePlane().at - g.wall : 0.0;
+        return std::make_shared<BoxShape>("Piston", Vecd(g.piston_x - g.wall, 0.0, z0), Vecd(g.piston_x, g.height, g.tank_width));
     }
 };
 } // namespace bodyfit::owsc

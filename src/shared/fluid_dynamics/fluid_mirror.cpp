@@ -63,12 +63,15 @@ void FluidMirror::selectImages()
     for (std::size_t i = 0; i < positions.size(); ++i)
         if (plane_.distance(positions[i]) < reach)
             sources_.push_back(i);
+    sources_ordering_ = fluid_.particles().ordering();
     images_.particles().resize(sources_.size());
     update();
 }
 
 void FluidMirror::update()
 {
+    if (fluid_.particles().ordering() != sources_ordering_)
+        return selectImages();
     const auto &positions = fluid_.particles().positions();
     const auto &volume = fluid_.particles().volumes();
     auto &image_positions = images_.particles().positions();

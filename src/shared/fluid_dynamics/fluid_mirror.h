@@ -27,7 +27,8 @@ class FluidMirror
      *  the plane, with their state: after the fluid's lists were rebuilt or its particles
      *  reordered. */
     void selectImages();
-    /** Every image takes its source's state now, and the images' cell-linked list is rebuilt. */
+    /** Every image takes its source's state now, and the images' cell-linked list is rebuilt;
+     *  the images are chosen again first if the fluid's particles were reordered or removed. */
     void update();
 
     SPHBody &fluid() { return fluid_; }
@@ -38,6 +39,7 @@ class FluidMirror
     SPHBody &fluid_, &images_;
     SymmetryPlane plane_;
     std::vector<std::size_t> sources_;
+    std::size_t sources_ordering_ = 0; // the fluid's particle ordering the sources index
     const std::vector<Real> &mass_, &rho_, &p_;
     const std::vector<Vecd> &vel_;
     std::vector<Real> &image_mass_, &image_rho_, &image_p_;

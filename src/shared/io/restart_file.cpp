@@ -313,7 +313,7 @@ void writeRestartFile(const std::string &path, const SPHSystem &system, const Re
     file.commit();
 }
 
-RestartState readRestartFile(const std::string &path, SPHSystem &system)
+RestartState readRestartFile(const std::string &path, SPHSystem &system, const std::function<void(const RestartState &)> &check_identity)
 {
     const std::string what = "restart file '" + path + "'";
     std::error_code error;
@@ -349,16 +349,10 @@ RestartState readRestartFile(const std::string &path, SPHSystem &system)
     if (dx != system.referenceSpacing())
         throw InputError(what + " was written with particle spacing " + std::to_string(dx) + ", this system has " +
                          std::to_string(system.referenceSpacing()) + ": another resolution or case");
-    for (int corner = 0; corner < 2; ++corner)
+    Vecd corners[2];
+    for (Vecd &corner : corners)
         for (int d = 0; d < Dimensions; ++d)
-        {
-            const Real value = reader.real();
-            const Real expected = corner == 0 ? system.domain().lower[d] : system.domain().upper[d];
-            if (value != expected)
-                throw InputError(what + " was written for another domain (" + std::string(corner ? "upper" : "lower") +
-                                 " corner, axis " + std::to_string(d) + ": " + std::to_string(value) + " vs " +
-                                 std::to_string(expected) + ")");
-        }
+            corner[d] = reader.real();
 
     RestartState state;
     state.time = reader.real();
@@ -380,6 +374,19 @@ RestartState readRestartFile(const std::string &path, SPHSystem &system)
         std::string name = reader.text();
         state.identity.emplace_back(std::move(name), reader.text());
     }
+    // Another run's file is best refused by the setting that differs, before what follows from it.
+    if (check_identity)
+        check_identity(state);
+    for (int corner = 0; corner < 2; ++corner)
+        for (int d = 0; d < Dimensions; ++d)
+        {
+            const Real value = corners[corner][d];
+            const Real expected = corner == 0 ? system.domain().lower[d] : system.domain().upper[d];
+            if (value != expected)
+                throw InputError(what + " was written for another domain (" + std::string(corner ? "upper" : "lower") +
+                                 " corner, axis " + std::to_string(d) + ": " + std::to_string(value) + " vs " +
+                                 std::to_string(expected) + ")");
+        }
     const std::uint32_t series = reader.u32();
     for (std::uint32_t k = 0; k < series; ++k)
     {

@@ -7,6 +7,7 @@
 #include "sph_system.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,6 +55,9 @@ std::uint64_t restartFileHash(const char *data, std::size_t size);
  *  hash), or belongs to another system: other
  *  dimension, dx or domain, other bodies (names, roles, order), or a body whose variables differ
  *  from the ones registered now (each missing or extra variable named). Rebuilds each body's
- *  cell-linked list. */
-RestartState readRestartFile(const std::string &path, SPHSystem &system);
+ *  cell-linked list. check_identity, if given, sees the state's identity as soon as it is read,
+ *  before the domain and the bodies are compared, so that it can refuse another run's file by
+ *  the setting that differs. */
+RestartState readRestartFile(const std::string &path, SPHSystem &system,
+                             const std::function<void(const RestartState &)> &check_identity = {});
 } // namespace bodyfit

@@ -76,8 +76,8 @@ void requireSameRun(const std::string &path, const RestartState &state, const Ru
 RecordedSeries RunRestart::resume(const std::vector<std::string> &columns)
 {
     // A refusal here ends the run, so the particles readRestartFile has restored do no harm.
-    const RestartState state = readRestartFile(path_, system_);
-    requireSameRun(path_, state, identity_);
+    const RestartState state =
+        readRestartFile(path_, system_, [this](const RestartState &kept) { requireSameRun(path_, kept, identity_); });
     RecordedSeries series;
     series.columns = columns;
     for (const std::string &column : columns)

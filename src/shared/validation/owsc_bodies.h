@@ -41,6 +41,8 @@ class OwscBodies
 
     OwscBodies(const OwscGeometry &g, Real c0, Real viscosity, int threads, Real smoothing_ratio = default_smoothing_ratio);
 
+    /** The body of the water's mirror image in the centre plane; nullptr but in the half tank. */
+    FluidBody *waterImages() { return water_images_.get(); }
     /** The flap; nullptr in the empty tank. */
     SolidBody *flap() { return flap_.get(); }
     std::vector<SolidBody *> solids()
@@ -60,7 +62,8 @@ class OwscBodies
 
     /** Lattice particles, or body-fitted ones of all four bodies from `folder` (fitOrReload). */
     void generate(InitialParticles kind, const std::string &folder, const FittingSettings &fitting);
-    /** Fluid and wall state at rest. */
+    /** Fluid and wall state at rest; in the half tank, the solids' particles beyond the centre
+     *  plane the images of those in front of it. */
     void initialize();
     std::size_t solidParticles();
 
@@ -72,5 +75,6 @@ class OwscBodies
 
   private:
     std::unique_ptr<SolidBody> flap_;
+    std::unique_ptr<FluidBody> water_images_;
 };
 } // namespace bodyfit::owsc

@@ -31,7 +31,7 @@ Real OwscCaseOptions::c0() const { return c0_factor * std::sqrt(OwscGeometry::g 
 
 std::string OwscCaseOptions::fittedFolder() const
 {
-    return run.output + "/fitted_particles_dx" + std::to_string(dx()) + (with_flap ? "" : "_no_flap") +
+    return run.output + "/fitted_particles_dx" + std::to_string(dx()) + (with_flap ? "" : "_no_flap") + (half_tank ? "_half_tank" : "") +
            (settings.smoothing_ratio != OwscBodies::default_smoothing_ratio ? "_h" + std::to_string(settings.smoothing_ratio) : "");
 }
 
@@ -45,6 +45,8 @@ RunFiles OwscCaseOptions::runFiles(const std::string &name, InitialParticles kin
     // computes or records.
     files.identity.add("case", name).add("dimensions", Dimensions).add("initial", nameOf(kind)).add("dx", dx());
     files.identity.add("flap", with_flap).add("c0", c0()).add("smoothing_ratio", s.smoothing_ratio);
+    if constexpr (Dimensions == 3)
+        files.identity.add("half_tank", half_tank);
     files.identity.add("settle", s.settle).add("sample", s.sample).add("wave_height", s.wave_height).add("period", s.period);
     files.identity.add("ramp", s.ramp).add("stroke_gain", s.stroke_gain).add("beach_rate", s.beach_rate).add("settle_rate", s.settle_rate);
     files.identity.add("flap_mass", s.flap.mass).add("flap_inertia", s.flap.inertia).add("inertia_about_hinge", s.flap.inertia_about_hinge);
@@ -95,6 +97,10 @@ OwscCommandLine::OwscCommandLine(const std::string &name, int resolution, double
          "relaxation steps of the body-fitted particles")                                                            //
         ("regenerate", po::bool_switch(&options_.fitting.regenerate),
          "relax the body-fitted particles and calibrate the stroke again even if their files exist");
+    if constexpr (Dimensions == 3)
+        addOptions()("half-tank", po::bool_switch(&options_.half_tank),
+                     "run the half of the tank in front of its centre plane across (z >= 2.29 m), the other half its mirror "
+                     "image: half the particles for the same flow, as the tank, the flap and the waves are symmetric");
 }
 
 void OwscCommandLine::checkCaseOptions()
@@ -202,7 +208,8 @@ void printEstimate(const std::string &name, OwscBodies &bodies, const OwscCaseOp
     const PistonWaveMaker maker(pistonWave(s));
     const std::size_t particles = bodies.water.particles().size() + bodies.solidParticles();
     const FluidRunEstimate estimate(particles, s.end_time, options.c0(), std::sqrt(g.g * g.depth), s.smoothing_ratio * g.dx);
-    std::cout << name << ": dx = " << g.dx << " m, " << bodies.water.particles().size() << " water and "
+    std::cout << name << ": dx = " << g.dx << " m, " << (g.half ? "the half tank z >= " + shortNumber(g.centrePlane().at) + " m (the other half its mirror image), " : "")
+              << bodies.water.particles().size() << " water and "
               << bodies.solidParticles() << " solid particles (flap " << (bodies.flap() ? bodies.flap()->particles().size() : 0)
               << "), c0 = " << options.c0() << " m/s, piston stroke " << maker.stroke() << " m (Biesel's times " << s.stroke_gain
               << (s.calibrated_stroke ? (options.fluid.dry_run ? ", to be calibrated in the empty tank" : ", calibrated") : "")

@@ -24,6 +24,7 @@ struct OwscCaseOptions
     Real c0_factor = 10.0;                 // c0 / sqrt(g depth)
     std::string stroke;                    // calibrated, biesel or a multiple of Biesel's
     bool with_flap = true;
+    bool half_tank = false; // 3-D: the half in front of the centre plane, the other its image
 
     Real dx() const { return OwscGeometry::flap_thickness / run.resolution; }
     Real c0() const;

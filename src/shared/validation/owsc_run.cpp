@@ -73,15 +73,25 @@ OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const RunFi
     FluidBody &water = bodies.water;
     bodies.initialize();
     InnerRelation water_inner(water);
-    std::vector<SPHBody *> walls;
+    std::vector<SPHBody *> contacts; // the solids, and in the half tank the water's mirror image
     for (SolidBody *solid : bodies.solids())
-        walls.push_back(solid);
-    ContactRelation water_walls(water, walls);
-    ComplexRelation water_complex(water_inner, water_walls);
+        contacts.push_back(solid);
+    std::vector<SPHBody *> images;
+    std::unique_ptr<FluidMirror> mirror;
+    if (FluidBody *water_images = bodies.waterImages())
+    {
+        mirror = std::make_unique<FluidMirror>(water, *water_images, g.centrePlane());
+        images.push_back(water_images);
+        contacts.push_back(water_images);
+    }
+    ContactRelation water_contacts(water, contacts);
+    ComplexRelation water_complex(water_inner, water_contacts);
     FluidTimeStepperOptions options;
     options.gravity = -g.g * Vecd::Unit(1);
     options.reference_speed = std::sqrt(g.g * g.depth);
     FluidTimeStepper stepper(water_complex, options);
+    if (mirror)
+        stepper.addMirror(*mirror);
 
     // Settling: the whole water damped; then a numerical beach over the last 5 m.
     const BoxShape everywhere("Everywhere", g.domain().lower, g.domain().upper);
@@ -105,8 +115,10 @@ OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const RunFi
     // The flap on its hinge, and its sensors; the empty tank has neither.
     SolidBody *flap = bodies.flap();
     std::unique_ptr<HingedBodyCoupling> hinge;
-    if (flap) // a 2-D load is per metre of the flap's width
-        hinge = std::make_unique<HingedBodyCoupling>(*flap, water, hingedFlap(settings.flap), Dimensions == 2 ? g.flap_width : 1.0);
+    // A 2-D load is per metre of the flap's width; the half tank's is on half the flap.
+    const Real load_scale = Dimensions == 2 ? g.flap_width : (g.half ? 2.0 : 1.0);
+    if (flap)
+        hinge = std::make_unique<HingedBodyCoupling>(*flap, water, hingedFlap(settings.flap), load_scale);
     stepper.addAcousticStepAction([&](Real end, Real dt) {
         piston_motion.setTime(end);
         piston_motion.exec();
@@ -119,9 +131,11 @@ OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const RunFi
     });
 
     const int up = 1; // y, in 2-D and 3-D
-    const FreeSurfaceElevation wp00(water, g.point(maker_probe_x, 0.0), up), wp04(water, g.point(3.99, 0.0), up),
-        wp05(water, g.point(7.02, 0.0), up), wp12(water, g.point(8.82, 0.0), up);
-    ContactRelation sensors_water(bodies.sensors, {&water});
+    const FreeSurfaceElevation wp00(water, g.point(maker_probe_x, 0.0), up, images), wp04(water, g.point(3.99, 0.0), up, images),
+        wp05(water, g.point(7.02, 0.0), up, images), wp12(water, g.point(8.82, 0.0), up, images);
+    std::vector<SPHBody *> sensed = {&water};
+    sensed.insert(sensed.end(), images.begin(), images.end());
+    ContactRelation sensors_water(bodies.sensors, sensed);
     InteractionDynamics<PressureProbe> face_pressure(sensors_water, "Pressure");
     const std::vector<Vecd> sensors_at_rest = bodies.sensors.particles().positions();
 

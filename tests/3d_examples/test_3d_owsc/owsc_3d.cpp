@@ -19,7 +19,7 @@ try
     const OwscCaseOptions &options = command_line.options();
 
     // The tank at the case's spacing, and the wave: Biesel's stroke unless --stroke says otherwise.
-    const OwscGeometry geometry(options.dx(), options.with_flap);
+    const OwscGeometry geometry(options.dx(), options.with_flap, options.half_tank);
     const RunSettings settings = strokeSettings(options, geometry);
 
     // One run per kind of initial particles: the same bodies, lattice or body-fitted.
