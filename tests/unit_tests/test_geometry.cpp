@@ -1,4 +1,5 @@
 #include "ball_shape.h"
+#include "box_shape.h"
 #include "composite_shape.h"
 #include "icosphere.h"
 #include "level_set_shape.h"
@@ -109,6 +110,24 @@ TEST(CompositeShape, AddsAndSubtracts)
     EXPECT_NEAR(composite->signedDistance(Vecd(1.5, 0.0, 0.0)), -0.5, 0.01);
     EXPECT_NEAR(composite->signedDistance(Vecd(0.2, 0.0, 0.0)), 0.8, 0.01);
     EXPECT_NEAR(composite->boundingBox().upper.x(), 2.0, 1e-12);
+}
+
+TEST(CompositeShape, IntersectedWithAHalfSpaceKeepsOneSideAndItsBox)
+{
+    auto half_ball = std::make_shared<CompositeShape>("half ball");
+    half_ball->add(icosphere(2.0, 4)).intersect(std::make_shared<BoxShape>("above", Vecd(-5.0, -5.0, 0.5), Vecd::Constant(5.0)));
+    EXPECT_TRUE(half_ball->contains(Vecd(0.0, 0.0, 1.0)));
+    EXPECT_FALSE(half_ball->contains(Vecd(0.0, 0.0, 0.4)));
+    // The cut is a face: its distance and normal (down) inside, the sphere's farther up.
+    Vecd normal;
+    EXPECT_NEAR(half_ball->signedDistanceAndNormalWithin(Vecd(0.0, 0.0, 0.7), 10.0, normal), -0.2, 1e-12);
+    EXPECT_NEAR(normal.z(), -1.0, 1e-12);
+    EXPECT_NEAR(half_ball->signedDistance(Vecd(0.0, 0.0, 1.8)), -0.2, 0.01);
+    EXPECT_NEAR(half_ball->signedDistance(Vecd(0.0, 0.0, 0.0)), 0.5, 1e-12);
+    EXPECT_NEAR(half_ball->boundingBox().lower.z(), 0.5, 1e-12);
+    EXPECT_NEAR(half_ball->boundingBox().upper.z(), 2.0, 1e-12);
+    ASSERT_EQ(half_ball->partBoxes().size(), 1u);
+    EXPECT_NEAR(half_ball->partBoxes()[0].lower.z(), 0.5, 1e-12);
 }
 
 TEST(LevelSet, MatchesTheExactDistanceAndNormalOfASphereInTheBand)
