@@ -86,11 +86,32 @@ TEST(WaveHeightCalibration, FindsTheGainOfASaturatingResponse)
     ASSERT_TRUE(c.converged);
     EXPECT_EQ(asked.front(), 1.0); // linear theory's stroke first
     EXPECT_EQ(c.runs.size(), asked.size());
-    EXPECT_LE(c.runs.size(), 3u); // proportional, then one secant step
+    EXPECT_LE(c.runs.size(), 3u); // proportional, then one fitted step
     EXPECT_NEAR(c.runs.back().height, 0.2, 0.2 * 0.005);
     EXPECT_NEAR(c.gain, 0.18 / 0.14, 0.01);
     // Linear theory already right: one run.
     EXPECT_EQ(calibrateWaveHeight(0.2, [](Real gain) { return 0.2 * gain; }).runs.size(), 1u);
+}
+
+TEST(WaveHeightCalibration, KeepsItsFootingInANoisyTank)
+{
+    // A linear tank (0.2 m at g = 1.1841) whose probe reads each run up to 2.5 % off, as the 2-D
+    // OWSC's does at dx = 0.04 m. A secant through the last two runs steps from gains 1.17 and
+    // 1.23 (read 2.5 % low and on the mark) to 1.20, read 2.5 % high, and through those two, whose
+    // heights differ by a twentieth of the true slope, to a gain of 0.3; the fitted ratio does not.
+    const std::vector<Real> noise = {0.015, -0.025, 0.0, 0.025, 0.0};
+    std::vector<Real> asked;
+    const auto tank = [&](Real gain) {
+        const Real height = 0.1689 * gain * (1.0 + noise[asked.size() % noise.size()]);
+        asked.push_back(gain);
+        return height;
+    };
+    const WaveHeightCalibration c = calibrateWaveHeight(0.2, tank, 0.03, 5);
+    ASSERT_TRUE(c.converged);
+    EXPECT_LE(c.runs.size(), 3u);
+    for (const Real gain : asked)
+        EXPECT_TRUE(gain >= 1.0 && gain <= 1.25) << gain;
+    EXPECT_NEAR(c.runs.back().height, 0.2, 0.2 * 0.03);
 }
 
 TEST(WaveHeightCalibration, RefusesAWaveTheMakerCannotMake)

@@ -38,15 +38,13 @@ class DensityRelaxationRiemann : public FluidInteraction
     void interaction(std::size_t i, Real)
     {
         const Vecd v_i = vel_[i];
-        Real density_change_rate = 0.0;
-        Vecd p_dissipation = Vecd::Zero();
-        inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &r_ij, Real r) {
-            const Vecd e_ij = r_ij * (1.0 / r);
-            const Real dW_V = kernel_.dW(r) * volume_[j];
-            const Real u_jump = (v_i - vel_[j]).dot(e_ij);
-            density_change_rate += u_jump * dW_V;
-            p_dissipation += riemann_.dissipativePressureJump(u_jump) * dW_V * e_ij;
+        const Rates inner = inner_.sumOverNeighbors(i, Rates{}, [&](std::size_t j, const Vecd &r_ij, Real r) {
+            const Real dW_V_over_r = kernel_.dWOverR(r) * volume_[j]; // dW/dr V_j / r: no unit vector
+            const Real u_jump_r = (v_i - vel_[j]).dot(r_ij);         // the velocity jump times r
+            return Rates{u_jump_r * dW_V_over_r, riemann_.dissipativePressureJump(u_jump_r / r) * dW_V_over_r * r_ij};
         });
+        Real density_change_rate = inner.density;
+        Vecd p_dissipation = inner.dissipation;
         for (const WallContact &wall : walls_)
             wall.forEachNeighbor(positions_[i], [&](std::size_t j, const Vecd &r_ij, Real r) {
                 const Real dW_V = kernel_.dW(r) * wall.state.volume[j];
@@ -80,6 +78,18 @@ class DensityRelaxationRiemann : public FluidInteraction
     void setGradientScale(Real scale) { gradient_scale_ = scale; }
 
   private:
+    struct Rates // one neighbour's share of the density change rate and of the dissipation
+    {
+        Real density = 0.0;
+        Vecd dissipation = Vecd::Zero();
+        Rates &operator+=(const Rates &other)
+        {
+            density += other.density;
+            dissipation += other.dissipation;
+            return *this;
+        }
+    };
+
     AcousticRiemannSolver riemann_;
     std::vector<TwoPhaseRiemannSolver> two_phase_;
     Real gradient_scale_;

@@ -56,6 +56,16 @@ class CellLinkedList
         });
     }
 
+    /** sum + f(j, point - r_j, |point - r_j|) over the particles forEachNeighbor visits. */
+    template <typename Sum, typename Function>
+    Sum sumOverNeighbors(const Vecd &point, std::size_t i, Sum sum, const Function &f) const
+    {
+        forEachNeighbor(point, i, [&](std::size_t j, const Vecd &displacement, Real distance) {
+            sum += f(j, displacement, distance);
+        });
+        return sum;
+    }
+
     /** Calls f(j) for every particle j binned in the cells within reach of a ball of `radius`
      *  around point (with the skin added: a superset of the particles within radius until the
      *  list needs a rebuild), in the order forEachNeighbor visits them. */

@@ -57,6 +57,27 @@ class VerletList
         }
     }
 
+    /** sum + f(j, r_i - r_j, |r_i - r_j|) over every particle j != i now within the cut-off. The
+     *  running sum is this function's own local, which nothing outside the loop can reach, so the
+     *  compiler keeps it in registers; sums captured by reference in forEachNeighbor's f may be
+     *  kept in memory, stored and reloaded at every pair. */
+    template <typename Sum, typename Function>
+    Sum sumOverNeighbors(std::size_t i, Sum sum, const Function &f) const
+    {
+        const Vecd *positions = positions_->data();
+        const Vecd point = positions[i];
+        const std::uint32_t *candidate = candidates_.data();
+        for (std::size_t k = start_[i], end = start_[i + 1]; k < end; ++k)
+        {
+            const std::uint32_t j = candidate[k];
+            const Vecd displacement = point - positions[j];
+            const Real distance_squared = displacement.squaredNorm();
+            if (distance_squared < cutoff_squared_)
+                sum += f(static_cast<std::size_t>(j), displacement, std::sqrt(distance_squared));
+        }
+        return sum;
+    }
+
     /** The candidates of particle i, [first, last): those within the cut-off plus skin at the
      *  build, for loops that check the current distances themselves. */
     const std::uint32_t *firstCandidate(std::size_t i) const { return candidates_.data() + start_[i]; }

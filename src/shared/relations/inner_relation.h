@@ -27,6 +27,16 @@ class InnerRelation
             body_.cellLinkedList().forEachNeighbor(body_.particles().positions()[i], i, f);
     }
 
+    /** sum + f(j, r_i - r_j, |r_i - r_j|) over every neighbour j of particle i, for loops that
+     *  only add up (see VerletList::sumOverNeighbors). */
+    template <typename Sum, typename Function>
+    Sum sumOverNeighbors(std::size_t i, Sum sum, const Function &f) const
+    {
+        if (const VerletList *pairs = body_.pairList())
+            return pairs->sumOverNeighbors(i, sum, f);
+        return body_.cellLinkedList().sumOverNeighbors(body_.particles().positions()[i], i, sum, f);
+    }
+
     SPHBody &body() const { return body_; }
     const CellLinkedList &cellLinkedList() const { return body_.cellLinkedList(); }
 

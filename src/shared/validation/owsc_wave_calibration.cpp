@@ -79,7 +79,7 @@ Real calibratedStrokeGain(const RunSettings &settings, Real dx, Real c0, int thr
                   << " s): stroke gain " << g << " makes " << height << " m at WP04 (" << record.statistics.seconds << " s wall)\n";
         return height;
     };
-    const WaveHeightCalibration calibration = calibrateWaveHeight(settings.wave_height, height_at_wp04, 0.03, 4, max_kept_gain);
+    const WaveHeightCalibration calibration = calibrateWaveHeight(settings.wave_height, height_at_wp04, 0.03, 5, max_kept_gain);
     if (!calibration.converged)
         throw std::runtime_error("wave calibration: " + std::to_string(calibration.runs.size()) +
                                  " empty-tank runs did not bring WP04 within 3 % of " + std::to_string(settings.wave_height) +

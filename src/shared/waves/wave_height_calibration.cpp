@@ -7,6 +7,25 @@
 
 namespace bodyfit
 {
+namespace
+{
+/** The target over the ratio a of a weighted least-squares fit h = a g through all runs, each
+ *  weighted by 1 / (its miss + tolerance)^2: the runs nearest the target hold the local ratio a
+ *  saturating response has there, and averaging them keeps one noisy run from throwing the next
+ *  gain off. */
+Real nextGain(const std::vector<WaveCalibrationRun> &runs, Real target_height, Real tolerance)
+{
+    Real gh = 0.0, gg = 0.0;
+    for (const WaveCalibrationRun &r : runs)
+    {
+        const Real miss = std::abs(r.height / target_height - 1.0) + tolerance;
+        const Real weight = 1.0 / (miss * miss);
+        gh += weight * r.gain * r.height, gg += weight * r.gain * r.gain;
+    }
+    return target_height * gg / gh;
+}
+} // namespace
+
 WaveHeightCalibration calibrateWaveHeight(Real target_height, const std::function<Real(Real gain)> &height_for_gain,
                                           Real tolerance, int max_runs, Real max_gain)
 {
@@ -32,14 +51,7 @@ WaveHeightCalibration calibrateWaveHeight(Real target_height, const std::functio
             calibration.converged = true;
             break;
         }
-        Real next = gain * target_height / height;
-        if (calibration.runs.size() >= 2)
-        {
-            const WaveCalibrationRun &a = calibration.runs[calibration.runs.size() - 2], &b = calibration.runs.back();
-            const Real slope = (b.height - a.height) / (b.gain - a.gain);
-            if (slope > 0.0 && std::isfinite(slope)) // else the proportional step
-                next = b.gain + (target_height - b.height) / slope;
-        }
+        const Real next = nextGain(calibration.runs, target_height, tolerance);
         if (!(next > 0.0 && next <= max_gain))
         {
             std::ostringstream message;

@@ -25,12 +25,13 @@ struct WaveHeightCalibration
 };
 
 /** Finds the stroke gain whose run makes target_height at the probe, within `tolerance` (a
- *  fraction of the target), starting from gain 1 (linear theory's stroke): the first step scales
- *  the gain by target / height, the later ones follow the secant through the last two runs (the
- *  height grows more slowly than the stroke for steep waves). At most max_runs calls of
- *  height_for_gain. Throws InputError for a non-positive target or tolerance, and
- *  std::runtime_error when a run makes no finite positive height, or when the gain needed leaves
- *  (0, max_gain]: the wave maker cannot make that wave. */
+ *  fraction of the target), starting from gain 1 (linear theory's stroke). Each later gain is the
+ *  target over a height-per-gain ratio fitted through all runs so far, the runs nearest the target
+ *  weighted most: a measured height carries the probe's noise, which a secant through the last two
+ *  runs amplifies when their gains lie close. At most max_runs calls of height_for_gain. Throws
+ *  InputError for a non-positive target or tolerance, and std::runtime_error when a run makes no
+ *  finite positive height, or when the gain needed leaves (0, max_gain]: the wave maker cannot make
+ *  that wave. */
 WaveHeightCalibration calibrateWaveHeight(Real target_height, const std::function<Real(Real gain)> &height_for_gain,
                                           Real tolerance = 0.02, int max_runs = 4, Real max_gain = 3.0);
 } // namespace bodyfit
