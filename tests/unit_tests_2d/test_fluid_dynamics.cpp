@@ -4,6 +4,7 @@
 #include "density_summation.h"
 #include "fluid_particles.h"
 #include "fluid_time_step.h"
+#include "kernel_gradient_correction.h"
 #include "lattice_gradient_consistency.h"
 #include "lattice_generator.h"
 #include "pressure_relaxation.h"
@@ -124,6 +125,74 @@ TEST(FluidDynamics, NormalisedPressureTermRecoversALinearGradient)
         EXPECT_NEAR(acc[c.centre][0], 0.0, 1e-9);
         EXPECT_NEAR(acc[c.centre][1], exact[1] * C * scale, 1e-4 * std::abs(exact[1])) << "scale " << scale;
     }
+}
+
+TEST(FluidDynamics, KernelGradientCorrectionMakesALinearFieldsGradientExact)
+{
+    // Particles displaced by up to 0.2 dx, p = 3 x + 5 y: B_i sum_j V_j (p_j - p_i) grad W_ij is
+    // the gradient to rounding wherever the support is well filled, the interior and a free
+    // edge's middle alike; the uncorrected sum misses it by per cents, and at the edge by a quarter.
+    WaterSquare c;
+    perturbPositions(c.water.particles(), 0.02, 3);
+    WaterRelations relations(c.water, c.none);
+    relations.inner.update();
+    InteractionWithUpdate<KernelGradientCorrection> correction(relations.complex);
+    correction.exec();
+    const auto &B = c.water.particles().getVariable<Matd>("KernelGradientCorrection");
+    const auto &pos = c.water.particles().positions();
+    const auto &volume = c.water.particles().volumes();
+    const WendlandC2Kernel &kernel = c.water.kernel();
+    const Vecd gradient(3.0, 5.0);
+    const auto sum = [&](std::size_t i) {
+        Vecd g = Vecd::Zero();
+        for (std::size_t j = 0; j < pos.size(); ++j)
+        {
+            const Vecd r_ij = pos[i] - pos[j];
+            const Real r = r_ij.norm();
+            if (j != i && r < kernel.cutoffRadius())
+                g += volume[j] * (gradient.dot(pos[j] - pos[i])) * kernel.dWOverR(r) * r_ij;
+        }
+        return g;
+    };
+    std::size_t edge = 0; // the particle nearest the middle of the left edge
+    for (std::size_t i = 0; i < pos.size(); ++i)
+        if ((pos[i] - Vecd(0.05, 1.05)).norm() < (pos[edge] - Vecd(0.05, 1.05)).norm())
+            edge = i;
+    for (const std::size_t i : {c.centre, edge})
+    {
+        EXPECT_LT((B[i] * sum(i) - gradient).norm(), 1e-10 * gradient.norm()) << "particle " << i;
+        EXPECT_GT((sum(i) - gradient).norm(), 0.01 * gradient.norm()) << "particle " << i;
+    }
+    EXPECT_GT((sum(edge) - gradient).norm(), 0.2 * gradient.norm());
+    // A corner sees a quarter of its support: det A < alpha, so B blends towards the identity and
+    // stays bounded.
+    EXPECT_LT(B[0].norm(), 4.0);
+    EXPECT_THROW(KernelGradientCorrection(relations.complex, -0.1), InputError);
+    EXPECT_THROW(KernelGradientCorrection(relations.complex, 1.5), InputError);
+}
+
+TEST(FluidDynamics, CorrectedPressureTermRecoversALinearGradientOnALattice)
+{
+    // On the lattice B = I / C, so the corrected term recovers all of the gradient, as the
+    // normalised one does (NormalisedPressureTermRecoversALinearGradient), by each particle's
+    // own neighbours.
+    WaterSquare c;
+    WaterRelations relations(c.water, c.none);
+    InteractionWithUpdate<KernelGradientCorrection> correction(relations.complex);
+    correction.exec();
+    const Real C = latticeGradientConsistency(c.water.kernel(), 0.1);
+    const auto &B = c.water.particles().getVariable<Matd>("KernelGradientCorrection");
+    EXPECT_LT((B[c.centre] - Matd::Identity() / C).norm(), 1e-12);
+    auto &rho = c.water.particles().getVariable<Real>("Density");
+    const auto &pos = c.water.particles().positions();
+    const Real y0 = pos[c.centre][1];
+    for (std::size_t i = 0; i < rho.size(); ++i)
+        rho[i] = 1000.0 + 0.5 * (pos[i][1] - y0);
+    Dynamics1Level<PressureRelaxationRiemann> pressure(relations.complex, 1.0, &correction);
+    pressure.exec(0.0);
+    const auto &acc = c.water.particles().getVariable<Vecd>("Acceleration");
+    EXPECT_NEAR(acc[c.centre][0], 0.0, 1e-9);
+    EXPECT_NEAR(acc[c.centre][1], -0.2, 1e-4 * 0.2);
 }
 
 TEST(FluidDynamics, ArrangementGradientConsistencyOfLatticeAndDisorder)

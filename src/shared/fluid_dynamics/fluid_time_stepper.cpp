@@ -16,6 +16,10 @@ const FluidTimeStepperOptions &checked(ComplexRelation &complex, const FluidTime
     requireCourantNumber(options.acoustic_cfl, "acoustic");
     requireWeakCompressibility(complex.body().material<WeaklyCompressibleFluid>(), options.reference_speed);
     requireFluidInsideWalls(complex);
+    if (options.kernel_gradient_correction && options.gradient_normalisation != PressureGradientNormalisation::none)
+        throw InputError("fluid '" + complex.body().name() +
+                         "': the kernel gradient correction and a pressure gradient normalisation correct the same "
+                         "error; take one");
     return options;
 }
 } // namespace
@@ -26,7 +30,10 @@ FluidTimeStepper::FluidTimeStepper(ComplexRelation &fluid_walls, const FluidTime
                           ? 1.0
                           : 1.0 / latticeGradientConsistency(fluid_.kernel(), fluid_.dx())),
       gravity_(fluid_, options.gravity), density_summation_(fluid_walls),
-      pressure_relaxation_(fluid_walls, gradient_scale_), density_relaxation_(fluid_walls, gradient_scale_, options.riemann_limiter),
+      kernel_correction_(options.kernel_gradient_correction
+                             ? std::make_unique<InteractionWithUpdate<KernelGradientCorrection>>(fluid_walls)
+                             : nullptr),
+      pressure_relaxation_(fluid_walls, gradient_scale_, kernel_correction_.get()), density_relaxation_(fluid_walls, gradient_scale_, options.riemann_limiter),
       advection_step_(fluid_, options.reference_speed, options.advection_cfl),
       acoustic_step_(fluid_, options.acoustic_cfl), health_check_(fluid_)
 {
@@ -102,6 +109,8 @@ void FluidTimeStepper::advanceTo(Real end_time)
         gravity_.exec();
         density_summation_.exec();
         updateMirrors(); // the images' volumes, for the viscous and transport terms
+        if (kernel_correction_)
+            kernel_correction_->exec();
         charge(shares.density_summation);
         if (arrangement_consistency_)
             setGradientScale(1.0 / arrangement_consistency_->exec());

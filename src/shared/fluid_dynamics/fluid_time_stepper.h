@@ -16,6 +16,7 @@
 #include "fluid_mirror.h"
 #include "fluid_time_step.h"
 #include "gravity_acceleration.h"
+#include "kernel_gradient_correction.h"
 #include "pressure_relaxation.h"
 #include "transport_velocity_correction.h"
 #include "viscous_acceleration.h"
@@ -46,6 +47,10 @@ struct FluidTimeStepperOptions
     bool viscosity = true;
     bool transport_velocity_correction = false; // for confined flows
     PressureGradientNormalisation gradient_normalisation = PressureGradientNormalisation::none;
+    // The pressure term corrected by each particle's kernel gradient correction matrix
+    // (KernelGradientCorrection), computed every advection step: waves keep their height. Exclusive
+    // with a gradient normalisation, which corrects the same error by a single number.
+    bool kernel_gradient_correction = false;
     // The Riemann solver's limiter on the velocity jump's dissipation, as SPHinXsys's fluid cases
     // have it; false dissipates linearly in the jump, which a fluid settling to rest needs (the
     // limited form leaves its particle noise undamped, and for some arrangements it grows).
@@ -129,6 +134,7 @@ class FluidTimeStepper
     Real gradient_scale_;
     SimpleDynamics<GravityAcceleration> gravity_;
     InteractionWithUpdate<DensitySummation> density_summation_;
+    std::unique_ptr<InteractionWithUpdate<KernelGradientCorrection>> kernel_correction_; // before the pressure term, which reads it
     Dynamics1Level<PressureRelaxationRiemann> pressure_relaxation_;
     Dynamics1Level<DensityRelaxationRiemann> density_relaxation_;
     ReduceDynamics<AdvectionTimeStep> advection_step_;

@@ -6,10 +6,13 @@
 // change rate, which the second half completes. gradient_scale multiplies the pressure term (1,
 // or 1 over a gradient consistency, the lattice's or the arrangement's, to make a fluid at rest
 // exact; PressureGradientNormalisation); the second half must take the same for its velocity
-// divergence.
+// divergence. Built with a KernelGradientCorrection, the pressure term is instead
+// -sum_j (p_i B_i + p_j B_j) grad W_ij V_j (B_i alone against walls and other fluids), exact for
+// a linear pressure on any arrangement.
 #pragma once
 
 #include "fluid_interaction.h"
+#include "kernel_gradient_correction.h"
 #include "riemann_solver.h"
 #include "wall_pair_force.h"
 
@@ -18,8 +21,9 @@ namespace bodyfit
 class PressureRelaxationRiemann : public FluidInteraction
 {
   public:
+    /** correction: the fluid's KernelGradientCorrection, or none for the plain pressure term. */
     PressureRelaxationRiemann(InnerRelation &inner, ContactRelation &contact,
-                              Real gradient_scale = 1.0)
+                              Real gradient_scale = 1.0, const KernelGradientCorrection *correction = nullptr)
         : FluidInteraction(inner, contact, "PressureRelaxationRiemann"), riemann_(fluid_),
           gradient_scale_(gradient_scale),
           rho_(particles_.getVariable<Real>("Density", "PressureRelaxationRiemann")),
@@ -28,13 +32,15 @@ class PressureRelaxationRiemann : public FluidInteraction
           mass_(particles_.getVariable<Real>("Mass", "PressureRelaxationRiemann")), volume_(particles_.volumes()),
           pos_(particles_.positions()), vel_(particles_.getVariable<Vecd>("Velocity", "PressureRelaxationRiemann")),
           acc_(particles_.getVariable<Vecd>("Acceleration", "PressureRelaxationRiemann")),
-          acc_prior_(particles_.getVariable<Vecd>("PriorAcceleration", "PressureRelaxationRiemann"))
+          acc_prior_(particles_.getVariable<Vecd>("PriorAcceleration", "PressureRelaxationRiemann")),
+          correction_(correction ? &particles_.getVariable<Matd>("KernelGradientCorrection", "PressureRelaxationRiemann") : nullptr)
     {
         for (const FluidContact &other : fluids_)
             two_phase_.emplace_back(fluid_, other.material);
     }
-    explicit PressureRelaxationRiemann(ComplexRelation &complex, Real gradient_scale = 1.0)
-        : PressureRelaxationRiemann(complex.inner(), complex.contact(), gradient_scale) {}
+    explicit PressureRelaxationRiemann(ComplexRelation &complex, Real gradient_scale = 1.0,
+                                       const KernelGradientCorrection *correction = nullptr)
+        : PressureRelaxationRiemann(complex.inner(), complex.contact(), gradient_scale, correction) {}
 
     void initialization(std::size_t i, Real dt)
     {
@@ -49,18 +55,31 @@ class PressureRelaxationRiemann : public FluidInteraction
         const Real p_i = p_[i], rho_i = rho_[i];
         Vecd acceleration = Vecd::Zero();
         Real rho_dissipation = 0.0;
-        inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &r_ij, Real r) {
-            const Real dW_V_over_r = kernel_.dWOverR(r) * volume_[j]; // no division per pair
-            acceleration -= (p_i + p_[j]) * dW_V_over_r * r_ij;
-            rho_dissipation += riemann_.dissipativeVelocityJump(p_i - p_[j]) * dW_V_over_r * r;
-        });
+        if (correction_)
+        {
+            const ParticleVariable<Matd> &B = *correction_;
+            const Matd pB_i = p_i * B[i];
+            inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &r_ij, Real r) {
+                const Real dW_V_over_r = kernel_.dWOverR(r) * volume_[j];
+                acceleration -= (pB_i + p_[j] * B[j]) * (dW_V_over_r * r_ij);
+                rho_dissipation += riemann_.dissipativeVelocityJump(p_i - p_[j]) * dW_V_over_r * r;
+            });
+        }
+        else
+            inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &r_ij, Real r) {
+                const Real dW_V_over_r = kernel_.dWOverR(r) * volume_[j]; // no division per pair
+                acceleration -= (p_i + p_[j]) * dW_V_over_r * r_ij;
+                rho_dissipation += riemann_.dissipativeVelocityJump(p_i - p_[j]) * dW_V_over_r * r;
+            });
+        // Against walls and other fluids the correction is the particle's own.
+        const Matd B_i = correction_ ? Matd((*correction_)[i]) : Matd::Identity();
         const Vecd &prior_i = acc_prior_[i];
         for (const WallContact &wall : walls_)
             wall.forEachNeighbor(positions_[i], [&](std::size_t j, const Vecd &r_ij, Real r) {
                 const Vecd e_ij = r_ij / r;
                 const Real dW_V = kernel_.dW(r) * wall.state.volume[j];
                 const Real p_wall = wallPressure(p_i, rho_i, prior_i, wall.state.acceleration[j], e_ij, r);
-                acceleration -= (p_i + p_wall) * dW_V * e_ij;
+                acceleration -= (p_i + p_wall) * dW_V * (correction_ ? Vecd(B_i * e_ij) : e_ij);
                 rho_dissipation += riemann_.dissipativeVelocityJump(p_i - p_wall) * dW_V;
             });
         for (std::size_t k = 0; k < fluids_.size(); ++k)
@@ -69,7 +88,7 @@ class PressureRelaxationRiemann : public FluidInteraction
             const TwoPhaseRiemannSolver &riemann = two_phase_[k];
             other.forEachNeighbor(positions_[i], [&](std::size_t j, const Vecd &r_ij, Real r) {
                 const Real dW_V_over_r = kernel_.dWOverR(r) * other.volume[j];
-                acceleration -= riemann.pressureSum(p_i, other.pressure[j]) * dW_V_over_r * r_ij;
+                acceleration -= riemann.pressureSum(p_i, other.pressure[j]) * dW_V_over_r * (correction_ ? Vecd(B_i * r_ij) : r_ij);
                 rho_dissipation += riemann.dissipativeVelocityJump(p_i - other.pressure[j]) * dW_V_over_r * r;
             });
         }
@@ -87,5 +106,6 @@ class PressureRelaxationRiemann : public FluidInteraction
     Real gradient_scale_;
     ParticleVariable<Real> &rho_, &p_, &drho_dt_, &mass_, &volume_;
     ParticleVariable<Vecd> &pos_, &vel_, &acc_, &acc_prior_;
+    const ParticleVariable<Matd> *correction_;
 };
 } // namespace bodyfit

@@ -45,6 +45,7 @@ RunFiles OwscCaseOptions::runFiles(const std::string &name, InitialParticles kin
     // computes or records.
     files.identity.add("case", name).add("dimensions", Dimensions).add("initial", nameOf(kind)).add("dx", dx());
     files.identity.add("flap", with_flap).add("c0", c0()).add("smoothing_ratio", s.smoothing_ratio);
+    files.identity.add("kernel_correction", s.kernel_correction);
     if constexpr (Dimensions == 3)
         files.identity.add("half_tank", half_tank);
     files.identity.add("settle", s.settle).add("sample", s.sample).add("wave_height", s.wave_height).add("period", s.period);
@@ -93,6 +94,9 @@ OwscCommandLine::OwscCommandLine(const std::string &name, int resolution, double
         ("c0-factor", po::value(&options_.c0_factor)->default_value(options_.c0_factor), "c0 / sqrt(g depth)")       //
         ("smoothing-ratio", po::value(&s.smoothing_ratio)->default_value(s.smoothing_ratio),
          "h / dx of every body (1.6 carries the waves to WP04 with less loss of height)")                            //
+        ("kernel-correction", po::bool_switch(&s.kernel_correction),
+         "correct the pressure term by each particle's kernel gradient correction matrix: the waves keep their "
+         "height from the piston to the flap")                                                                       //
         ("relax-steps", po::value(&options_.fitting.relax_steps)->default_value(options_.fitting.relax_steps),
          "relaxation steps of the body-fitted particles")                                                            //
         ("regenerate", po::bool_switch(&options_.fitting.regenerate),

@@ -89,6 +89,7 @@ OwscRecord simulate(OwscBodies &bodies, const RunSettings &settings, const RunFi
     FluidTimeStepperOptions options;
     options.gravity = -g.g * Vecd::Unit(1);
     options.reference_speed = std::sqrt(g.g * g.depth);
+    options.kernel_gradient_correction = settings.kernel_correction;
     FluidTimeStepper stepper(water_complex, options);
     if (mirror)
         stepper.addMirror(*mirror);

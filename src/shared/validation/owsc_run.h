@@ -37,6 +37,7 @@ struct RunSettings
     bool ramp = false;
     Real stroke_gain = 1.0;                                      // the piston's stroke is Biesel's times this
     Real smoothing_ratio = OwscBodies::default_smoothing_ratio; // h / dx of every body
+    bool kernel_correction = false;                              // the pressure term kernel-gradient corrected
     bool calibrated_stroke = false;                              // stroke_gain from the empty tank
     Real beach_rate = 5.0, settle_rate = 10.0;                   // 1/s, damping of the beach and of the settling water
     Real snapshot_interval = 0.0;                                // s between VTP snapshots (0: none)

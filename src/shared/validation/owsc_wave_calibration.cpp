@@ -19,7 +19,7 @@ namespace
 std::map<std::string, Real> calibrationKey(const RunSettings &s, Real dx, Real c0)
 {
     return {{"wave_height", s.wave_height}, {"period", s.period}, {"settle", s.settle}, {"dx", dx}, {"c0", c0},
-            {"smoothing_ratio", s.smoothing_ratio}};
+            {"smoothing_ratio", s.smoothing_ratio}, {"kernel_correction", s.kernel_correction ? 1.0 : 0.0}};
 }
 
 /** The gains a calibration can give: up to calibrateWaveHeight's largest, and down to a third of
