@@ -57,13 +57,17 @@ class PressureRelaxationRiemann : public FluidInteraction
         Real rho_dissipation = 0.0;
         if (correction_)
         {
+            // p_i B_i is the same for every pair: it multiplies the plain sum of grad W V_j once.
             const ParticleVariable<Matd> &B = *correction_;
-            const Matd pB_i = p_i * B[i];
+            Vecd gradient_sum = Vecd::Zero(), neighbour_term = Vecd::Zero();
             inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &r_ij, Real r) {
                 const Real dW_V_over_r = kernel_.dWOverR(r) * volume_[j];
-                acceleration -= (pB_i + p_[j] * B[j]) * (dW_V_over_r * r_ij);
+                const Vecd gradient = dW_V_over_r * r_ij;
+                gradient_sum += gradient;
+                neighbour_term += p_[j] * (B[j] * gradient);
                 rho_dissipation += riemann_.dissipativeVelocityJump(p_i - p_[j]) * dW_V_over_r * r;
             });
+            acceleration -= p_i * (B[i] * gradient_sum) + neighbour_term;
         }
         else
             inner_.forEachNeighbor(i, [&](std::size_t j, const Vecd &r_ij, Real r) {
