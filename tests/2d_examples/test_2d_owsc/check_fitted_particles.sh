@@ -48,7 +48,7 @@ calibration=(--resolution 3 --initial lattice --threads 2 --output "$folder/cali
 mkdir -p "$folder/calibration"
 python3 - "$folder/calibration/wave_calibration_dx0.040000.txt" <<'PYTHON'
 import math, sys
-key = {"c0": 10 * math.sqrt(9.81 * 0.691), "dx": 0.12 / 3, "period": 2.0, "settle": 1.0,
+key = {"c0": 10 * math.sqrt(9.81 * 0.691), "dx": 0.12 / 3, "kernel_correction": 0.0, "period": 2.0, "settle": 1.0,
        "smoothing_ratio": 1.3, "wave_height": 0.2}
 with open(sys.argv[1], "w") as out:
     for name in sorted(key):
