@@ -164,9 +164,20 @@ TEST(FluidDynamics, KernelGradientCorrectionMakesALinearFieldsGradientExact)
         EXPECT_GT((sum(i) - gradient).norm(), 0.01 * gradient.norm()) << "particle " << i;
     }
     EXPECT_GT((sum(edge) - gradient).norm(), 0.2 * gradient.norm());
-    // A corner sees a quarter of its support: det A < alpha, so B blends towards the identity and
-    // stays bounded.
-    EXPECT_LT(B[0].norm(), 4.0);
+    // A corner sees a quarter of its support: det A < alpha, and B is the inverse blended with
+    // the identity by w = det A / alpha.
+    Matd moment = Matd::Zero();
+    for (std::size_t j = 1; j < pos.size(); ++j)
+    {
+        const Vecd r_0j = pos[0] - pos[j];
+        const Real r = r_0j.norm();
+        if (r < kernel.cutoffRadius())
+            moment -= volume[j] * kernel.dWOverR(r) * r_0j * r_0j.transpose();
+    }
+    const Real det = moment.determinant(), alpha = 0.3;
+    ASSERT_LT(det, alpha);
+    const Real w = det / alpha;
+    EXPECT_LT((B[0] - (w * moment.inverse() + (1.0 - w) * Matd::Identity())).norm(), 1e-10 * B[0].norm());
     EXPECT_THROW(KernelGradientCorrection(relations.complex, -0.1), InputError);
     EXPECT_THROW(KernelGradientCorrection(relations.complex, 1.5), InputError);
 }

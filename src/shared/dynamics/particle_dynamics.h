@@ -31,6 +31,7 @@ class LocalDynamics
     explicit LocalDynamics(BodyPart &part) : body_(part.body()), particles_(part.body().particles()), part_(&part) {}
     void setupDynamics(Real /*dt*/) {}
     SPHBody &body() { return body_; }
+    const SPHBody &body() const { return body_; }
     BodyPart *bodyPart() { return part_; }
     std::size_t numberOfParticles() const { return particles_.size(); }
 

@@ -3,8 +3,7 @@
 // weighted as Zhang, Rezavand & Hu do for free surfaces). The uncorrected pressure term is exact
 // only where the kernel gradients sum to zero and their first moment is the identity; near the
 // free surface, and on the disordered particles a wave leaves behind, neither holds, and its
-// error acts on the wave as a drag: it loses a sixth of its height over a wavelength at
-// h = 1.3 dx. With the correction it keeps it.
+// error acts on a travelling wave as a drag that takes its height; with the correction it keeps it.
 //
 // A_i = -sum_j V_j dW_ij/r_ij (r_ij x r_ij) over the fluid's own neighbours, its walls and any other
 // fluid (the identity on a full lattice); B_i = w A_i^-1 + (1 - w) I with w = det A / (det A +
@@ -59,7 +58,8 @@ class KernelGradientCorrection : public FluidInteraction
         correction_[i] = w * moment.inverse() + (1.0 - w) * Matd::Identity();
     }
 
-    Real alpha() const { return alpha_; }
+    /** B of every particle, for the pressure term. */
+    const ParticleVariable<Matd> &matrices() const { return correction_; }
 
   private:
     Real alpha_;

@@ -33,8 +33,11 @@ class PressureRelaxationRiemann : public FluidInteraction
           pos_(particles_.positions()), vel_(particles_.getVariable<Vecd>("Velocity", "PressureRelaxationRiemann")),
           acc_(particles_.getVariable<Vecd>("Acceleration", "PressureRelaxationRiemann")),
           acc_prior_(particles_.getVariable<Vecd>("PriorAcceleration", "PressureRelaxationRiemann")),
-          correction_(correction ? &particles_.getVariable<Matd>("KernelGradientCorrection", "PressureRelaxationRiemann") : nullptr)
+          correction_(correction ? &correction->matrices() : nullptr)
     {
+        if (correction && &correction->body() != &body_)
+            throw InputError("the pressure term of '" + body_.name() + "' was given the kernel gradient correction of '" +
+                             correction->body().name() + "'");
         for (const FluidContact &other : fluids_)
             two_phase_.emplace_back(fluid_, other.material);
     }

@@ -100,7 +100,7 @@ bool checkFigures(const std::map<std::string, RunFigures> &figures, const RunSet
         expect(f.lost == 0, kind + ": no particle lost");
         // With the kernel gradient correction the waves keep their height on the way: in the
         // empty tank Biesel's stroke alone gives H at WP04, within the 10 % linear theory leaves
-        // for the second-order terms (uncorrected, the waves arrive a fifth short).
+        // for the second-order terms (uncorrected, they arrive well short of it).
         if (!with_flap && s.kernel_correction && !s.calibrated_stroke && std::abs(s.stroke_gain - 1.0) < 1e-12 && s.wave_height > 0.0)
             expect(std::abs(f.wp04.height / s.wave_height - 1.0) <= 0.10,
                    kind + ": WP04 height within 10 % of " + std::to_string(s.wave_height) + " m with Biesel's stroke");
