@@ -6,6 +6,7 @@
 #include "dam_break_bodies.h"
 #include "bodyfit_fluids.h"
 #include "memory_estimate.h"
+#include "option_error_message.h"
 
 #include <iomanip>
 #include <iostream>
@@ -63,7 +64,7 @@ try
     }
     catch (const po::error &e)
     {
-        throw InputError(e.what());
+        throw InputError(optionErrorMessage(e));
     }
     if (values.count("help"))
     {

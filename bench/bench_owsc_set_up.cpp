@@ -12,6 +12,7 @@
 
 #include "asset_path.h"
 #include "memory_estimate.h"
+#include "option_error_message.h"
 
 #include <boost/program_options.hpp>
 
@@ -87,7 +88,7 @@ int main(int argc, char *argv[])
     }
     catch (const po::error &e)
     {
-        std::cerr << "bench_owsc_set_up: " << e.what() << "\n";
+        std::cerr << "bench_owsc_set_up: " << bodyfit::optionErrorMessage(e) << "\n";
         return 2;
     }
     catch (const InputError &e)

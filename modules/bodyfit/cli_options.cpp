@@ -1,5 +1,7 @@
 #include "cli_options.h"
 
+#include "option_error_message.h"
+
 #include <boost/program_options.hpp>
 
 #include <algorithm>
@@ -231,7 +233,7 @@ GenerateOptions parseGenerate(const std::vector<std::string> &tokens, bool &help
     }
     catch (const po::error &e)
     {
-        throw InputError(std::string(e.what()) + " (see 'bodyfit generate --help')");
+        throw InputError(bodyfit::optionErrorMessage(e) + " (see 'bodyfit generate --help')");
     }
     GenerateOptions options;
     if (values.count("help"))

@@ -60,6 +60,18 @@ TEST(CommandLine, RefusesAStrayWordAndASeedThatIsNoWholeNumber)
     EXPECT_EQ(parseError({"case", "--seed", "18446744073709551615"}), "");
 }
 
+// Boost's own message would expand these without end; they are quoted as typed.
+TEST(CommandLine, QuotesAnOptionOrValueThatReadsLikeAPlaceholder)
+{
+    EXPECT_EQ(parseError({"case", "--x%original_token%"}),
+              "unrecognised option '--x%original_token%' (see --help)");
+    EXPECT_EQ(parseError({"case", "--steps", "3%value%"}),
+              "the argument ('3%value%') for option '--steps' is invalid (see --help)");
+    EXPECT_EQ(parseError({"case", "--%canonical_option%"}),
+              "unrecognised option '--%canonical_option%' (see --help)");
+    EXPECT_EQ(parseError({"case", "--steps"}), "the required argument for option '--steps' is missing (see --help)");
+}
+
 TEST(StopRequest, NoneUntilASignalArrives)
 {
     stopOnSignal();

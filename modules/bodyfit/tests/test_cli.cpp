@@ -112,6 +112,9 @@ TEST(CliOptions, BadUsageNamesTheProblem)
         {{"--frobnicate"}, "unknown option"},
         {{"generate", "m.stl", "--dx", "1", "--frobnicate"}, "unrecognised option"},
         {{"generate", "m.stl", "--dx", "1", "--dr"}, "unrecognised option"}, // no abbreviations
+        // Quoted as typed, where Boost's own message would expand the placeholder without end.
+        {{"generate", "m.stl", "--d%original_token%"}, "unrecognised option '--d%original_token%'"},
+        {{"generate", "m.stl", "--dx", "1", "--%canonical_option%"}, "unrecognised option '--%canonical_option%'"},
         {{"generate", "--dx", "1"}, "MESH"},
         // Several bodies: names, roles and what a set-up fitted together cannot take.
         {{"generate", "a.stl", "parts/a.stl", "--dx", "1"}, "'a' is given twice"},

@@ -1,5 +1,7 @@
 #include "command_line.h"
 
+#include "option_error_message.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -44,20 +46,9 @@ bool CommandLine::parse(int argc, char *argv[])
         }
         po::notify(values_);
     }
-    catch (const po::error_with_option_name &e)
-    {
-        // Boost 1.74 fills its message's %value% and the like in a loop that never ends when the
-        // value itself holds such a placeholder: such a value is named without it.
-        bool placeholder = false;
-        for (int k = 1; k < argc; ++k)
-            placeholder = placeholder || std::string(argv[k]).find('%') != std::string::npos;
-        if (placeholder)
-            throw InputError("option '" + e.get_option_name() + "' was given a value it cannot take (see --help)");
-        throw InputError(std::string(e.what()) + " (see --help)");
-    }
     catch (const po::error &e)
     {
-        throw InputError(std::string(e.what()) + " (see --help)");
+        throw InputError(optionErrorMessage(e) + " (see --help)");
     }
     if (run_.resolution < 1 || run_.resolution > 100000)
         throw InputError("--resolution must be between 1 and 100000, got " + std::to_string(run_.resolution));
