@@ -63,9 +63,10 @@ struct CollapsingColumn
             tank->intersect(std::make_shared<BoxShape>("NearSide", Vecd(plane.at - wall, -1.0, -1.0), Vecd::Constant(2.0)));
         return std::make_shared<LevelSetShape>(tank, dx);
     }
-    static FluidTimeStepperOptions options()
+    static FluidTimeStepperOptions options(bool kernel_correction = false)
     {
         FluidTimeStepperOptions o;
+        o.kernel_gradient_correction = kernel_correction;
         o.gravity = -g * Vecd::Unit(2), o.reference_speed = speed();
         o.sort_every = 5; // the images are chosen again after every sorting
         return o;
@@ -91,7 +92,8 @@ Real largestMismatch(const std::vector<Vecd> &half, const std::vector<Vecd> &who
 }
 
 /** The column after `time` s, the half with or without its mirror image. */
-std::vector<Vecd> collapsed(bool half, bool mirrored, Real time, std::vector<Vecd> *velocities = nullptr)
+std::vector<Vecd> collapsed(bool half, bool mirrored, Real time, std::vector<Vecd> *velocities = nullptr,
+                            bool kernel_correction = false)
 {
     CollapsingColumn column(half);
     InnerRelation inner(column.water);
@@ -104,7 +106,7 @@ std::vector<Vecd> collapsed(bool half, bool mirrored, Real time, std::vector<Vec
     }
     ContactRelation water_contacts(column.water, contacts);
     ComplexRelation complex(inner, water_contacts);
-    FluidTimeStepper stepper(complex, CollapsingColumn::options());
+    FluidTimeStepper stepper(complex, CollapsingColumn::options(kernel_correction));
     if (mirror)
         stepper.addMirror(*mirror);
     stepper.advanceTo(time);
@@ -140,6 +142,27 @@ TEST(SymmetryPlane, TheHalfTankWithItsMirrorImageStepsAsTheWholeTankDoes)
     // more than a spacing.
     const std::vector<Vecd> unmirrored = collapsed(true, false, time);
     EXPECT_GT(largestMismatch(unmirrored, whole_kept), 0.5 * dx);
+}
+
+// The corrected pressure term reads each neighbour's own correction matrix: an image's is its
+// source's, mirrored.
+TEST(SymmetryPlane, TheHalfTankStepsAsTheWholeTankDoesUnderTheKernelGradientCorrection)
+{
+    const Real time = 0.12;
+    std::vector<Vecd> whole_velocity, half_velocity;
+    const std::vector<Vecd> whole = collapsed(false, false, time, &whole_velocity, true);
+    const std::vector<Vecd> half = collapsed(true, true, time, &half_velocity, true);
+    std::vector<Vecd> whole_kept;
+    for (const Vecd &p : whole)
+        if (plane.distance(p) > 0.0)
+            whole_kept.push_back(p);
+    ASSERT_EQ(whole_kept.size(), half.size());
+    Real fastest = 0.0;
+    for (const Vecd &v : half_velocity)
+        fastest = std::max(fastest, v.norm());
+    EXPECT_GT(fastest, 0.5);
+    EXPECT_LT(largestMismatch(half, whole_kept), 1e-6 * dx);
+    EXPECT_LT(largestMismatch(whole_kept, half), 1e-6 * dx);
 }
 
 TEST(SymmetryPlane, SolidsMirroredAcrossThePlaneAreSymmetric)

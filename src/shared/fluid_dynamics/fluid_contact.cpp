@@ -5,7 +5,10 @@ namespace bodyfit
 FluidContact::FluidContact(SPHBody &fluid, const std::string &needed_by)
     : body(fluid), material(fluid.material<WeaklyCompressibleFluid>()),
       mass(fluid.particles().getVariable<Real>("Mass", needed_by)), pressure(fluid.particles().getVariable<Real>("Pressure", needed_by)), volume(fluid.particles().volumes()),
-      velocity(fluid.particles().getVariable<Vecd>("Velocity", needed_by))
+      velocity(fluid.particles().getVariable<Vecd>("Velocity", needed_by)),
+      correction(fluid.particles().hasVariable<Matd>("KernelGradientCorrection")
+                     ? &fluid.particles().getVariable<Matd>("KernelGradientCorrection", needed_by)
+                     : nullptr)
 {
 }
 

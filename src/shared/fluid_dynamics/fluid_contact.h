@@ -30,8 +30,9 @@ class WallContact
     WallVariables state;
 };
 
-/** Another fluid seen from a fluid (a second phase): its material (rho0, c0) and the state the
- *  two-phase Riemann solver and the density sum read. */
+/** Another fluid seen from a fluid (a second phase, or a fluid's mirror image): its material
+ *  (rho0, c0) and the state the two-phase Riemann solver and the density sum read; its kernel
+ *  gradient correction matrices where it carries them ("KernelGradientCorrection"), else none. */
 class FluidContact
 {
   public:
@@ -47,6 +48,7 @@ class FluidContact
     const WeaklyCompressibleFluid &material;
     const std::vector<Real> &mass, &pressure, &volume;
     const std::vector<Vecd> &velocity;
+    const std::vector<Matd> *correction;
 };
 
 /** The contact bodies of one or more relations, sorted into walls and fluids in the order given.

@@ -50,7 +50,8 @@ FluidMirror::FluidMirror(SPHBody &fluid, SPHBody &images, const SymmetryPlane &p
       image_mass_(images.particles().registerVariable<Real>("Mass", 0.0)),
       image_rho_(images.particles().registerVariable<Real>("Density", 0.0)),
       image_p_(images.particles().registerVariable<Real>("Pressure", 0.0)),
-      image_vel_(images.particles().registerVariable<Vecd>("Velocity", Vecd::Zero()))
+      image_vel_(images.particles().registerVariable<Vecd>("Velocity", Vecd::Zero())),
+      image_correction_(images.particles().registerVariable<Matd>("KernelGradientCorrection", Matd::Identity()))
 {
     selectImages();
 }
@@ -72,6 +73,9 @@ void FluidMirror::update()
 {
     if (fluid_.particles().ordering() != sources_ordering_)
         return selectImages();
+    // The fluid's correction is registered by its stepper, after this mirror was made.
+    if (!correction_ && fluid_.particles().hasVariable<Matd>("KernelGradientCorrection"))
+        correction_ = &fluid_.particles().getVariable<Matd>("KernelGradientCorrection", "FluidMirror");
     const auto &positions = fluid_.particles().positions();
     const auto &volume = fluid_.particles().volumes();
     auto &image_positions = images_.particles().positions();
@@ -83,6 +87,8 @@ void FluidMirror::update()
             image_positions[k] = plane_.mirrorPoint(positions[i]);
             image_vel_[k] = plane_.mirrorVector(vel_[i]);
             image_mass_[k] = mass_[i], image_rho_[k] = rho_[i], image_p_[k] = p_[i], image_volume[k] = volume[i];
+            if (correction_)
+                image_correction_[k] = plane_.mirrorTensor((*correction_)[i]);
         }
     });
     // Images of particles that have left the domain fall in its boundary cells; the fluid drops

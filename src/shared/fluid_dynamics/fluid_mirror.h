@@ -5,7 +5,9 @@
 // two-phase form is the single-phase one, so a particle near the plane sees what it would see in
 // the whole set-up: half the particles compute the flow of all of them. The images are chosen
 // again whenever the fluid's neighbour lists are rebuilt and take their sources' state before
-// every sweep that reads it (FluidTimeStepper::addMirror).
+// every sweep that reads it (FluidTimeStepper::addMirror). The images carry a kernel gradient
+// correction matrix, the identity unless the fluid has one, whose image they then take: the
+// corrected pressure term is exact across the plane only with the image's own matrix.
 #pragma once
 
 #include "symmetry_plane.h"
@@ -44,5 +46,7 @@ class FluidMirror
     const std::vector<Vecd> &vel_;
     std::vector<Real> &image_mass_, &image_rho_, &image_p_;
     std::vector<Vecd> &image_vel_;
+    std::vector<Matd> &image_correction_;
+    const std::vector<Matd> *correction_ = nullptr; // the fluid's, once it has one
 };
 } // namespace bodyfit

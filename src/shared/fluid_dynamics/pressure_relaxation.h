@@ -7,8 +7,9 @@
 // or 1 over a gradient consistency, the lattice's or the arrangement's, to make a fluid at rest
 // exact; PressureGradientNormalisation); the second half must take the same for its velocity
 // divergence. Built with a KernelGradientCorrection, the pressure term is instead
-// -sum_j (p_i B_i + p_j B_j) grad W_ij V_j (B_i alone against walls and other fluids), exact for
-// a linear pressure on any arrangement.
+// -sum_j (p_i B_i + p_j B_j) grad W_ij V_j, exact for a linear pressure on any arrangement; B_j is
+// another fluid's own where it carries one (a mirror image's is its source's, mirrored), and
+// against walls and other fluids without one B_i stands for both.
 #pragma once
 
 #include "fluid_interaction.h"
@@ -78,7 +79,7 @@ class PressureRelaxationRiemann : public FluidInteraction
                 acceleration -= (p_i + p_[j]) * dW_V_over_r * r_ij;
                 rho_dissipation += riemann_.dissipativeVelocityJump(p_i - p_[j]) * dW_V_over_r * r;
             });
-        // Against walls and other fluids the correction is the particle's own.
+        // Against walls the correction is the particle's own.
         const Matd B_i = correction_ ? Matd((*correction_)[i]) : Matd::Identity();
         const Vecd &prior_i = acc_prior_[i];
         for (const WallContact &wall : walls_)
@@ -93,11 +94,20 @@ class PressureRelaxationRiemann : public FluidInteraction
         {
             const FluidContact &other = fluids_[k];
             const TwoPhaseRiemannSolver &riemann = two_phase_[k];
-            other.forEachNeighbor(positions_[i], [&](std::size_t j, const Vecd &r_ij, Real r) {
-                const Real dW_V_over_r = kernel_.dWOverR(r) * other.volume[j];
-                acceleration -= riemann.pressureSum(p_i, other.pressure[j]) * dW_V_over_r * (correction_ ? Vecd(B_i * r_ij) : r_ij);
-                rho_dissipation += riemann.dissipativeVelocityJump(p_i - other.pressure[j]) * dW_V_over_r * r;
-            });
+            if (correction_ && other.correction)
+                other.forEachNeighbor(positions_[i], [&](std::size_t j, const Vecd &r_ij, Real r) {
+                    const Real dW_V_over_r = kernel_.dWOverR(r) * other.volume[j];
+                    const Vecd gradient = dW_V_over_r * r_ij;
+                    acceleration -= riemann.pressureSum(p_i, Vecd(B_i * gradient), other.pressure[j],
+                                                        Vecd((*other.correction)[j] * gradient));
+                    rho_dissipation += riemann.dissipativeVelocityJump(p_i - other.pressure[j]) * dW_V_over_r * r;
+                });
+            else
+                other.forEachNeighbor(positions_[i], [&](std::size_t j, const Vecd &r_ij, Real r) {
+                    const Real dW_V_over_r = kernel_.dWOverR(r) * other.volume[j];
+                    acceleration -= riemann.pressureSum(p_i, other.pressure[j]) * dW_V_over_r * (correction_ ? Vecd(B_i * r_ij) : r_ij);
+                    rho_dissipation += riemann.dissipativeVelocityJump(p_i - other.pressure[j]) * dW_V_over_r * r;
+                });
         }
         acc_[i] += acceleration * gradient_scale_ / rho_i;
         drho_dt_[i] = rho_dissipation * rho_i;

@@ -59,6 +59,11 @@ class TwoPhaseRiemannSolver
 
     /** 2 p* without dissipation. */
     Real pressureSum(Real p_i, Real p_j) const { return weight_i_ * p_i + weight_j_ * p_j; }
+    /** 2 p* grad W with each side's pressure acting through its own corrected kernel gradient. */
+    Vecd pressureSum(Real p_i, const Vecd &gradient_i, Real p_j, const Vecd &gradient_j) const
+    {
+        return (weight_i_ * p_i) * gradient_i + (weight_j_ * p_j) * gradient_j;
+    }
     /** 2 (u_i - u*) for u_jump = (v_i - v_j) . e_ij, without dissipation. */
     Real velocityJump(Real u_jump) const { return weight_i_ * u_jump; }
     /** The dissipative part of 2 p*: the harmonic mean of the impedances times u_jump, limited as
