@@ -45,6 +45,34 @@ TEST(PeriodicFigures, ASampledSineHasItsHeightPeriodAndPeak)
     EXPECT_NEAR(f.period, 2.0, 1e-9);
 }
 
+TEST(PeriodicFigures, TheHarmonicFitReadsTheHeightThroughNoise)
+{
+    // A Stokes-like wave (a second harmonic a tenth of the first) plus a noise of 5 % of the
+    // height: the raw crests and troughs take the noise's extremes, the fit keeps the wave's own.
+    const Real period = 2.0, omega = 2.0 * M_PI / period, dt = 0.02;
+    std::vector<Real> t, v, clean;
+    unsigned state = 12345;
+    const auto uniform = [&state] { // in [-1, 1)
+        state = state * 1103515245u + 12345u;
+        return Real((state >> 8) & 0xffff) / 32768.0 - 1.0;
+    };
+    for (int k = 0; k * dt <= 10.0 + 1e-12; ++k)
+    {
+        t.push_back(k * dt);
+        clean.push_back(0.1 * std::sin(omega * t.back()) - 0.01 * std::cos(2.0 * omega * t.back()));
+        v.push_back(clean.back() + 0.01 * std::sqrt(3.0) * uniform()); // rms 0.01
+    }
+    const PeriodicFigures exact = periodicFigures(t, clean, 2.0, 10.0, period);
+    const PeriodicFigures noisy = periodicFigures(t, v, 2.0, 10.0, period);
+    EXPECT_NEAR(exact.fitted_height, exact.height, 1e-12);
+    EXPECT_NEAR(exact.noise, 0.0, 1e-12);
+    // Raw, each crest and trough is a few rms off: the height is biased up by more than 2 rms.
+    EXPECT_GT(noisy.height - exact.height, 0.02);
+    // The fit averages 400 samples into 7 coefficients: off by about 0.01 sqrt(7 / 400), not the noise's rms.
+    EXPECT_NEAR(noisy.fitted_height, exact.height, 0.004);
+    EXPECT_NEAR(noisy.noise, 0.01, 0.001);
+}
+
 TEST(PeriodicFigures, AWindowWithoutAWholePeriodOrWithoutDataHasNoFigures)
 {
     const Sampled s = sines(0.0, 1.0, 2.0, 0.0, 0.02, 10.0);

@@ -51,7 +51,8 @@ void printFigures(const std::string &kind, const RunFigures &f, const OwscRecord
 {
     const FluidStepStatistics &st = r.statistics;
     std::cout << std::setprecision(4) << "  " << kind << ": WP00 height " << f.wp00.height << " m (" << f.wp00.periods
-              << " periods before the flap's reflection), WP04 height " << f.wp04.height << " m, period " << f.wp04.period
+              << " periods before the flap's reflection), WP04 height " << f.wp04.height << " m (by its harmonics "
+              << f.wp04.fitted_height << " m, noise " << 1000.0 * f.wp04.noise << " mm rms), period " << f.wp04.period
               << " s (" << f.wp04.periods << " periods from " << f.wp04.start << " s)";
     if (std::isfinite(f.angle.height))
     {

@@ -1,10 +1,45 @@
 #include "periodic_signal.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <complex>
 
 namespace bodyfit
 {
+namespace
+{
+constexpr int harmonics = 3;
+
+/** f.fitted_height and f.noise from the samples in [f.start, f.end]; left NaN with fewer samples
+ *  than the fit has unknowns. */
+void fitHarmonics(const std::vector<Real> &t, const std::vector<Real> &v, Real T, PeriodicFigures &f)
+{
+    const Real omega = 2.0 * M_PI / T;
+    std::vector<std::size_t> window;
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (t[i] >= f.start - 1e-9 && t[i] <= f.end + 1e-9 && std::isfinite(v[i]))
+            window.push_back(i);
+    const int unknowns = 1 + 2 * harmonics;
+    if (window.size() < std::size_t(2 * unknowns))
+        return;
+    Eigen::MatrixXd basis(window.size(), unknowns);
+    Eigen::VectorXd values(window.size());
+    for (std::size_t row = 0; row < window.size(); ++row)
+    {
+        const Real time = t[window[row]];
+        basis(row, 0) = 1.0;
+        for (int k = 1; k <= harmonics; ++k)
+            basis(row, 2 * k - 1) = std::cos(k * omega * time), basis(row, 2 * k) = std::sin(k * omega * time);
+        values[row] = v[window[row]];
+    }
+    const Eigen::VectorXd coefficients = basis.colPivHouseholderQr().solve(values);
+    const Eigen::VectorXd fit = basis * coefficients;
+    f.fitted_height = fit.maxCoeff() - fit.minCoeff();
+    f.noise = std::sqrt((values - fit).squaredNorm() / Real(window.size()));
+}
+} // namespace
+
 PeriodicFigures periodicFigures(const std::vector<Real> &t, const std::vector<Real> &v, Real t0, Real t1, Real T)
 {
     PeriodicFigures f;
@@ -33,6 +68,7 @@ PeriodicFigures periodicFigures(const std::vector<Real> &t, const std::vector<Re
             crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (mean - v[i - 1]) / (v[i] - v[i - 1]));
     if (crossings.size() >= 2)
         f.period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+    fitHarmonics(t, v, T, f);
     return f;
 }
 

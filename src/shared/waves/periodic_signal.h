@@ -1,7 +1,9 @@
 // Figures of a regular periodic signal over its last whole periods in a window: its height (crest
 // to trough, averaged over the periods), its period (mean time between up-crossings of its mean)
-// and its peak; and the phase of one signal against another, from their Fourier components at the
-// signal's frequency.
+// and its peak; the same height read from a fit of its mean and first three harmonics, which
+// noise on the samples (a probe's particles) does not raise as it raises each raw crest and
+// deepens each trough; and the phase of one signal against another, from their Fourier
+// components at the signal's frequency.
 #pragma once
 
 #include "base_data_type.h"
@@ -16,6 +18,8 @@ struct PeriodicFigures
     Real height = NAN; // mean over the periods of (max - min)
     Real period = NAN; // mean spacing of up-crossings of the mean
     Real peak = NAN;   // largest value
+    Real fitted_height = NAN; // max - min of the least-squares mean + 3 harmonics of 2 pi / T, at the samples
+    Real noise = NAN;         // rms of the samples about that fit
     int periods = 0;   // whole periods in the window
     Real start = NAN, end = NAN;
 };
