@@ -100,11 +100,16 @@ bool checkFigures(const std::map<std::string, RunFigures> &figures, const RunSet
     {
         expect(f.lost == 0, kind + ": no particle lost");
         // With the kernel gradient correction the waves keep their height on the way: in the
-        // empty tank Biesel's stroke alone gives H at WP04, within the 10 % linear theory leaves
-        // for the second-order terms (uncorrected, they arrive well short of it).
+        // empty tank Biesel's stroke alone gives H at WP04 (uncorrected, they arrive well short
+        // of it). Read through the probe's noise, by the harmonic fit, within 5 %, the room
+        // linear theory leaves for the second-order terms; raw, noise adds its crests and troughs.
         if (!with_flap && s.kernel_correction && !s.calibrated_stroke && std::abs(s.stroke_gain - 1.0) < 1e-12 && s.wave_height > 0.0)
+        {
+            expect(std::abs(f.wp04.fitted_height / s.wave_height - 1.0) <= 0.05,
+                   kind + ": WP04 height by its harmonics within 5 % of " + std::to_string(s.wave_height) + " m with Biesel's stroke");
             expect(std::abs(f.wp04.height / s.wave_height - 1.0) <= 0.10,
                    kind + ": WP04 height within 10 % of " + std::to_string(s.wave_height) + " m with Biesel's stroke");
+        }
         if (!with_flap)
             continue;
         if (f.angle.periods == 0 && s.wave_height > 0.0)

@@ -8,7 +8,7 @@ set_tests_properties(owsc_2d PROPERTIES LABELS "case;regression;fluid" TIMEOUT 9
 add_test(NAME owsc_2d_still_water COMMAND test_2d_owsc --resolution 3 --wave-height 0 --end-time 4 --initial fitted
          --check --threads 2 --output ${CMAKE_CURRENT_BINARY_DIR}/still)
 set_tests_properties(owsc_2d_still_water PROPERTIES LABELS "case;fluid" TIMEOUT 600)
-# The kernel gradient correction carries Biesel's wave to WP04 in the empty tank (within 10 % of H).
+# The kernel gradient correction carries Biesel's wave to WP04 in the empty tank (within 5 % of H by its harmonics).
 add_test(NAME owsc_2d_kernel_correction_keeps_the_wave COMMAND test_2d_owsc --resolution 3 --no-flap --initial lattice
          --stroke biesel --kernel-correction --end-time 9.2 --check --threads 2 --output ${CMAKE_CURRENT_BINARY_DIR}/kernel_correction)
 set_tests_properties(owsc_2d_kernel_correction_keeps_the_wave PROPERTIES LABELS "case;fluid" TIMEOUT 600)
