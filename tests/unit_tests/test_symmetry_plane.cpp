@@ -117,18 +117,20 @@ std::vector<Vecd> collapsed(bool half, bool mirrored, Real time, std::vector<Vec
 }
 } // namespace
 
-TEST(SymmetryPlane, TheHalfTankWithItsMirrorImageStepsAsTheWholeTankDoes)
+/** Steps the whole column and its half with the image to `time`; expects the half's particles to
+ *  be the whole's on its side, after a collapse that moved them by much more than rounding.
+ *  Returns the whole's particles on the half's side. */
+static std::vector<Vecd> expectTheHalfStepsAsTheWhole(Real time, bool kernel_correction)
 {
-    const Real time = 0.12;
     std::vector<Vecd> whole_velocity, half_velocity;
-    const std::vector<Vecd> whole = collapsed(false, false, time, &whole_velocity);
-    const std::vector<Vecd> half = collapsed(true, true, time, &half_velocity);
-    ASSERT_EQ(2 * half.size(), whole.size());
+    const std::vector<Vecd> whole = collapsed(false, false, time, &whole_velocity, kernel_correction);
+    const std::vector<Vecd> half = collapsed(true, true, time, &half_velocity, kernel_correction);
+    EXPECT_EQ(2 * half.size(), whole.size());
     std::vector<Vecd> whole_kept; // the whole column's particles on the half's side
     for (const Vecd &p : whole)
         if (plane.distance(p) > 0.0)
             whole_kept.push_back(p);
-    ASSERT_EQ(whole_kept.size(), half.size());
+    EXPECT_EQ(whole_kept.size(), half.size());
     // The column has collapsed: its particles moved by much more than rounding...
     Real fastest = 0.0;
     for (const Vecd &v : half_velocity)
@@ -138,6 +140,13 @@ TEST(SymmetryPlane, TheHalfTankWithItsMirrorImageStepsAsTheWholeTankDoes)
     // order than over the whole's particles) grown over the steps.
     EXPECT_LT(largestMismatch(half, whole_kept), 1e-6 * dx);
     EXPECT_LT(largestMismatch(whole_kept, half), 1e-6 * dx);
+    return whole_kept;
+}
+
+TEST(SymmetryPlane, TheHalfTankWithItsMirrorImageStepsAsTheWholeTankDoes)
+{
+    const Real time = 0.12;
+    const std::vector<Vecd> whole_kept = expectTheHalfStepsAsTheWhole(time, false);
     // Without the image the particles at the plane see a void there and move otherwise, by
     // more than a spacing.
     const std::vector<Vecd> unmirrored = collapsed(true, false, time);
@@ -148,21 +157,7 @@ TEST(SymmetryPlane, TheHalfTankWithItsMirrorImageStepsAsTheWholeTankDoes)
 // source's, mirrored.
 TEST(SymmetryPlane, TheHalfTankStepsAsTheWholeTankDoesUnderTheKernelGradientCorrection)
 {
-    const Real time = 0.12;
-    std::vector<Vecd> whole_velocity, half_velocity;
-    const std::vector<Vecd> whole = collapsed(false, false, time, &whole_velocity, true);
-    const std::vector<Vecd> half = collapsed(true, true, time, &half_velocity, true);
-    std::vector<Vecd> whole_kept;
-    for (const Vecd &p : whole)
-        if (plane.distance(p) > 0.0)
-            whole_kept.push_back(p);
-    ASSERT_EQ(whole_kept.size(), half.size());
-    Real fastest = 0.0;
-    for (const Vecd &v : half_velocity)
-        fastest = std::max(fastest, v.norm());
-    EXPECT_GT(fastest, 0.5);
-    EXPECT_LT(largestMismatch(half, whole_kept), 1e-6 * dx);
-    EXPECT_LT(largestMismatch(whole_kept, half), 1e-6 * dx);
+    expectTheHalfStepsAsTheWhole(0.12, true);
 }
 
 TEST(SymmetryPlane, SolidsMirroredAcrossThePlaneAreSymmetric)
